@@ -1,0 +1,27 @@
+//! Value parsers for flags: reading lists and finite numbers. Values that start with a
+//! minus sign are accepted as typed (`--left -25.84,-9.624,…`, `--assume-theta -10`).
+
+/// Parses `r1,…,r6`: exactly six finite numbers separated by commas.
+pub fn readings(text: &str) -> Result<[f64; 6], String> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    if parts.len() != 6 {
+        return Err(format!("expected 6 comma-separated readings (r1..r5 in deg, r6 in mm), got {}", parts.len()));
+    }
+    let mut out = [0.0; 6];
+    for (i, p) in parts.iter().enumerate() {
+        out[i] = finite(p).map_err(|e| format!("reading r{}: {e}", i + 1))?;
+    }
+    Ok(out)
+}
+
+/// Parses one finite number.
+pub fn finite(text: &str) -> Result<f64, String> {
+    let v: f64 = text.trim().parse().map_err(|_| format!("'{text}' is not a number"))?;
+    if v.is_finite() { Ok(v) } else { Err(format!("'{text}' is not a finite number")) }
+}
+
+/// Parses a positive finite number.
+pub fn positive(text: &str) -> Result<f64, String> {
+    let v = finite(text)?;
+    if v > 0.0 { Ok(v) } else { Err(format!("'{text}' must be positive")) }
+}

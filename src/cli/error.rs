@@ -1,0 +1,51 @@
+//! The binary's error type: every failure maps to a one-line cause and an exit code.
+
+use jumbo::ron_text::RonError;
+
+/// A failed command.
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    /// Bad input: exit code 2.
+    #[error("{message}")]
+    Input {
+        /// The one-line cause.
+        message: String,
+        /// For a RON error: the offending line with a caret under the column.
+        snippet: Option<String>,
+    },
+    /// The work could not be completed: exit code 1.
+    #[error("{0}")]
+    Failed(String),
+}
+
+impl CliError {
+    /// A bad-input error from anything displayable.
+    pub fn input(e: impl std::fmt::Display) -> CliError {
+        CliError::Input { message: e.to_string(), snippet: None }
+    }
+
+    /// A bad-input error from a RON error, with the source line underlined.
+    pub fn ron(e: &RonError, text: &str) -> CliError {
+        let snippet = text.lines().nth(e.line.saturating_sub(1)).map(|line| {
+            let caret = " ".repeat(e.column.saturating_sub(1)) + "^";
+            format!("  {line}\n  {caret}")
+        });
+        CliError::Input { message: e.to_string(), snippet }
+    }
+
+    /// The process exit code.
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            CliError::Input { .. } => 2,
+            CliError::Failed(_) => 1,
+        }
+    }
+
+    /// Extra lines to print under the cause, if any.
+    pub fn snippet(&self) -> Option<&str> {
+        match self {
+            CliError::Input { snippet, .. } => snippet.as_deref(),
+            CliError::Failed(_) => None,
+        }
+    }
+}

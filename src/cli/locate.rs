@@ -1,0 +1,112 @@
+//! `jumbo locate`: the carriage pose from the booms' laser alignment, by any method.
+
+use clap::{Args, ValueEnum};
+use jumbo::locate::{FusedOptions, Inputs, Method, RootRule, ThetaSource, locate};
+use jumbo::rig::Side;
+
+use super::args;
+use super::error::CliError;
+use super::inputs::{SourceArgs, load};
+use super::report;
+
+/// Positioning methods.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum MethodArg {
+    /// Both booms, the paper's triangle (eq. 7-11).
+    Dual,
+    /// Both booms, one rigid pose fitted to ten alignment conditions.
+    Fused,
+    /// Left boom only; θ assumed or from --roll.
+    SingleLeft,
+    /// Right boom only; θ assumed or from --roll.
+    SingleRight,
+    /// Total-station survey (Sec. 3.1).
+    TotalStation,
+}
+
+/// Root rules of the dual method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum RootArg {
+    /// Keep the root whose two sides' orientations agree (works at any muck height).
+    Agreement,
+    /// The paper's literal rule: the lower root.
+    Lower,
+}
+
+/// Arguments of `jumbo locate`.
+#[derive(Debug, Clone, Args)]
+pub struct LocateArgs {
+    #[command(flatten)]
+    pub sources: SourceArgs,
+    /// Positioning method.
+    #[arg(long, value_enum, default_value_t = MethodArg::Dual)]
+    pub method: MethodArg,
+    /// Root rule of the dual method.
+    #[arg(long, value_enum, default_value_t = RootArg::Agreement)]
+    pub root: RootArg,
+    /// Single-boom methods: the assumed θ about the laser, degrees.
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true, value_parser = args::finite, conflicts_with = "roll")]
+    pub assume_theta: Option<f64>,
+    /// Single-boom methods: derive θ from this measured carriage roll, degrees.
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true, value_parser = args::finite)]
+    pub roll: Option<f64>,
+    /// Fused method: expected axis misalignment, degrees.
+    #[arg(long, value_name = "DEG", default_value_t = 0.1, value_parser = args::positive)]
+    pub sigma_axis_deg: f64,
+    /// Fused method: expected target and bit misfit, mm.
+    #[arg(long, value_name = "MM", default_value_t = 5.0, value_parser = args::positive)]
+    pub sigma_mm: f64,
+    /// Fused method: largest normalised residual still called consistent.
+    #[arg(long, value_name = "K", default_value_t = 3.0, value_parser = args::positive)]
+    pub tolerance: f64,
+    /// Print one JSON object instead of the report.
+    #[arg(long)]
+    pub json: bool,
+}
+
+fn method_of(a: &LocateArgs) -> Method {
+    let theta = match (a.assume_theta, a.roll) {
+        (_, Some(r)) => ThetaSource::Roll(r.to_radians()),
+        (t, None) => ThetaSource::Assumed(t.unwrap_or(0.0).to_radians()),
+    };
+    match a.method {
+        MethodArg::Dual => Method::Dual(match a.root {
+            RootArg::Agreement => RootRule::Agreement,
+            RootArg::Lower => RootRule::Lower,
+        }),
+        MethodArg::Fused => Method::Fused(FusedOptions {
+            sigma_axis: a.sigma_axis_deg.to_radians(),
+            sigma_mm: a.sigma_mm,
+            tolerance: a.tolerance,
+        }),
+        MethodArg::SingleLeft => Method::Single(Side::Left, theta),
+        MethodArg::SingleRight => Method::Single(Side::Right, theta),
+        MethodArg::TotalStation => Method::TotalStation,
+    }
+}
+
+/// Runs `jumbo locate`.
+pub fn run(a: &LocateArgs) -> Result<(), CliError> {
+    let loaded = load(&a.sources)?;
+    let inputs = Inputs {
+        rig: &loaded.rig,
+        site: &loaded.site,
+        left: loaded.obs.left_readings(),
+        right: loaded.obs.right_readings(),
+        survey: loaded.obs.total_station.as_ref(),
+    };
+    let method = method_of(a);
+    let loc = locate(&inputs, &method).map_err(CliError::input)?;
+    if a.json {
+        println!("{}", report::location_json(&loc));
+    } else {
+        // For a single-boom answer, show what it costs at the other laser if the dual
+        // method is right: the paper's Fig. 12 for this parking.
+        let reference = match method {
+            Method::Single(..) => locate(&inputs, &Method::Dual(RootRule::Agreement)).ok(),
+            _ => None,
+        };
+        print!("{}", report::location_text(&loc, &inputs, reference.as_ref()));
+    }
+    Ok(())
+}

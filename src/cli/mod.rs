@@ -1,0 +1,48 @@
+//! The command line: argument parsing, reading files, printing. Nothing here computes; each
+//! subcommand gathers its inputs, calls the library and formats the answer.
+//!
+//! Exit codes: 0 success; 1 the work could not be completed (for example an output file
+//! could not be written); 2 bad input (a malformed or missing file, a bad flag, readings
+//! out of range, lasers no carriage position can satisfy).
+
+mod args;
+mod error;
+mod inputs;
+mod locate;
+mod report;
+
+use clap::{Parser, Subcommand};
+
+pub use error::CliError;
+
+/// Offline planner for twin-boom rock-drilling jumbos.
+#[derive(Debug, Parser)]
+#[command(name = "jumbo", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Locate the carriage in the face frame from the booms' laser alignment (Wu & Gong 2019).
+    Locate(locate::LocateArgs),
+}
+
+/// Parses the command line, runs the subcommand and maps the outcome to an exit code.
+pub fn run() -> std::process::ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Locate(a) => locate::run(&a),
+    };
+    match result {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("jumbo: error: {e}");
+            if let Some(snippet) = e.snippet() {
+                eprintln!("{snippet}");
+            }
+            std::process::ExitCode::from(e.exit_code())
+        }
+    }
+}

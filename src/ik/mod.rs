@@ -1,0 +1,14 @@
+//! Inverse kinematics: joint vectors that satisfy five task conditions on a feed, inside
+//! the joint ranges, with the one redundant freedom resolved by a stated criterion.
+//!
+//! [`task`] states the conditions (a hole: bit on the collar, axis along the direction; a
+//! laser alignment: axis ∥ laser, laser through the target, bit on the face). [`solver`]
+//! finds the joints. [`aim`] builds the alignment task of the foundation issue.
+
+pub mod aim;
+pub mod solver;
+pub mod task;
+
+pub use aim::{AimError, aim};
+pub use solver::{IkOptions, IkOutcome, solve};
+pub use task::{Row, Task};

@@ -1,0 +1,19 @@
+//! jumbo: an offline planner for twin-boom rock-drilling jumbos.
+//!
+//! The library core owns the rig model, boom kinematics, carriage positioning (Wu & Gong
+//! 2019), inverse kinematics and, later, planning. It does no IO: it takes and returns
+//! values. The `jumbo` binary (see `src/main.rs` and [`cli`]) parses arguments, reads and
+//! writes files and prints.
+//!
+//! Inside the core, lengths are millimetres and angles are radians. Degrees appear only in
+//! the file formats and at the command line, and are converted once, at load time.
+#![warn(missing_docs)]
+
+pub mod ik;
+pub mod kinematics;
+pub mod locate;
+pub mod obs;
+pub mod ron_text;
+pub mod rig;
+pub mod site;
+pub mod units;

@@ -1,0 +1,26 @@
+//! Pitch and roll of a carriage rotation, in the paper's convention (METHOD.md §4):
+//! pitch = −asin(X_C · Y_G), roll = −asin(Y_C · Y_G). And the halfway rotation of two.
+
+use nalgebra::{Rotation3, UnitQuaternion};
+
+/// Pitch of `carriage_in_face`'s rotation, radians.
+pub fn pitch(rot: &Rotation3<f64>) -> f64 {
+    -rot.matrix()[(1, 0)].clamp(-1.0, 1.0).asin()
+}
+
+/// Roll, radians.
+pub fn roll(rot: &Rotation3<f64>) -> f64 {
+    -rot.matrix()[(1, 1)].clamp(-1.0, 1.0).asin()
+}
+
+/// The rotation halfway between `a` and `b` along the shortest arc.
+pub fn halfway(a: &Rotation3<f64>, b: &Rotation3<f64>) -> Rotation3<f64> {
+    let qa = UnitQuaternion::from_rotation_matrix(a);
+    let qb = UnitQuaternion::from_rotation_matrix(b);
+    qa.slerp(&qb, 0.5).to_rotation_matrix()
+}
+
+/// The angle of the rotation taking `a` to `b`, radians.
+pub fn angle_between(a: &Rotation3<f64>, b: &Rotation3<f64>) -> f64 {
+    (a.inverse() * b).angle()
+}

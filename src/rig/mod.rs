@@ -1,0 +1,49 @@
+//! The rig as data: the two booms' D-H chains, joint ranges, reading calibration, base
+//! offsets, laser-target offsets and the carriage height.
+//!
+//! [`file`] is the RON schema (millimetres and degrees, `deny_unknown_fields`); [`model`] is
+//! the validated internal model (millimetres and radians) the rest of the core uses;
+//! [`reading`] maps sensor readings to D-H joint variables and back.
+
+pub mod file;
+pub mod model;
+pub mod reading;
+
+pub use model::{Boom, JOINTS, Joint, JointKind, JointVector, Rig, RigError, Side};
+pub use reading::ReadingError;
+
+use crate::ron_text::RonError;
+
+/// The paper rig's RON text, embedded so that no flag is needed to reproduce the paper.
+pub const PAPER_RIG_RON: &str = include_str!("../../examples/paper/rig.ron");
+
+/// Why a rig text could not become a [`Rig`].
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RigLoadError {
+    /// The text is not valid RON for the rig schema.
+    #[error(transparent)]
+    Syntax(#[from] RonError),
+    /// The text parsed but describes an impossible rig.
+    #[error("{source_name}: {error}")]
+    Invalid {
+        /// Where the text came from.
+        source_name: String,
+        /// What is wrong with it.
+        error: RigError,
+    },
+}
+
+/// Parses and validates a rig from RON text named `source_name`.
+pub fn from_ron(text: &str, source_name: &str) -> Result<Rig, RigLoadError> {
+    let raw: file::RigFile = crate::ron_text::parse(text, source_name)?;
+    Rig::from_file(&raw).map_err(|error| RigLoadError::Invalid {
+        source_name: source_name.to_string(),
+        error,
+    })
+}
+
+/// The paper's rig (Wu & Gong 2019, Table 1 with METHOD.md's calibration).
+pub fn paper_rig() -> Rig {
+    // The embedded text is part of the build and covered by tests; it cannot fail at run time.
+    from_ron(PAPER_RIG_RON, "examples/paper/rig.ron").expect("embedded paper rig is valid")
+}

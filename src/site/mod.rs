@@ -1,0 +1,103 @@
+//! The site: where the two tunnel lasers meet the face, and the tunnel profile.
+//!
+//! Coordinates are the face frame {G} of METHOD.md §1: X to the left seen looking at the
+//! face, Y up from the floor datum, Z forward into the rock, origin on the centreline.
+
+pub mod profile;
+
+pub use profile::Profile;
+
+use nalgebra::Vector2;
+use serde::{Deserialize, Serialize};
+
+use crate::rig::Side;
+use crate::ron_text::RonError;
+
+/// The paper site's RON text, embedded as the default.
+pub const PAPER_SITE_RON: &str = include_str!("../../examples/paper/site.ron");
+
+/// A site file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename = "Site")]
+pub struct SiteFile {
+    /// A name for reports.
+    pub name: String,
+    /// O_L: where the left laser meets the face, (X_G, Y_G) in mm.
+    pub laser_left_mm: (f64, f64),
+    /// O_R: where the right laser meets the face, (X_G, Y_G) in mm.
+    pub laser_right_mm: (f64, f64),
+    /// The tunnel cross-section.
+    pub profile: Profile,
+}
+
+/// The validated site.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Site {
+    /// A name for reports.
+    pub name: String,
+    /// O_L in {G}'s XY plane, mm.
+    pub laser_left: Vector2<f64>,
+    /// O_R in {G}'s XY plane, mm.
+    pub laser_right: Vector2<f64>,
+    /// The tunnel cross-section.
+    pub profile: Profile,
+}
+
+/// Why a site text could not become a [`Site`].
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SiteLoadError {
+    /// Not valid RON for the site schema.
+    #[error(transparent)]
+    Syntax(#[from] RonError),
+    /// Parsed, but impossible.
+    #[error("{source_name}: {message}")]
+    Invalid {
+        /// Where the text came from.
+        source_name: String,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+impl Site {
+    /// The laser point of `side`, O_L or O_R.
+    pub fn laser(&self, side: Side) -> Vector2<f64> {
+        match side {
+            Side::Left => self.laser_left,
+            Side::Right => self.laser_right,
+        }
+    }
+
+    /// |O_L O_R|, mm.
+    pub fn laser_distance(&self) -> f64 {
+        (self.laser_left - self.laser_right).norm()
+    }
+}
+
+/// Parses and validates a site from RON text named `source_name`.
+pub fn from_ron(text: &str, source_name: &str) -> Result<Site, SiteLoadError> {
+    let raw: SiteFile = crate::ron_text::parse(text, source_name)?;
+    let invalid = |message: String| SiteLoadError::Invalid {
+        source_name: source_name.to_string(),
+        message,
+    };
+    let l = Vector2::new(raw.laser_left_mm.0, raw.laser_left_mm.1);
+    let r = Vector2::new(raw.laser_right_mm.0, raw.laser_right_mm.1);
+    if !(l.iter().chain(r.iter()).all(|v| v.is_finite())) {
+        return Err(invalid("laser points must be finite numbers".into()));
+    }
+    if (l - r).norm() < 1.0 {
+        return Err(invalid(format!(
+            "the two laser points coincide ({:?} and {:?}); they must be apart",
+            raw.laser_left_mm, raw.laser_right_mm
+        )));
+    }
+    raw.profile.validate().map_err(invalid)?;
+    Ok(Site { name: raw.name, laser_left: l, laser_right: r, profile: raw.profile })
+}
+
+/// The paper's site (Sec. 3; profile shape assumed, see the file).
+pub fn paper_site() -> Site {
+    // The embedded text is part of the build and covered by tests.
+    from_ron(PAPER_SITE_RON, "examples/paper/site.ron").expect("embedded paper site is valid")
+}

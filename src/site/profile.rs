@@ -1,0 +1,184 @@
+//! The tunnel cross-section in the face frame {G}: floor at Y = 0, centred on X = 0.
+//!
+//! Two shapes: a rectangle, and vertical walls under a circular arch (semicircular when the
+//! rise equals half the width, as in the paper's roadway). The profile answers "is this face
+//! point inside?" and gives an outline polygon for drawings and clearance models.
+
+use nalgebra::Vector2;
+use serde::{Deserialize, Serialize};
+
+/// A tunnel cross-section, mm.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub enum Profile {
+    /// A rectangle `width_mm` wide and `height_mm` high.
+    Rect {
+        /// Full width, mm.
+        width_mm: f64,
+        /// Full height, mm.
+        height_mm: f64,
+    },
+    /// Vertical walls `wall_mm` high under a circular arch spanning the full width, total
+    /// height `height_mm`. The arch is a semicircle when `height_mm − wall_mm = width_mm / 2`.
+    Arch {
+        /// Full width, mm.
+        width_mm: f64,
+        /// Full height at the crown, mm.
+        height_mm: f64,
+        /// Height of the vertical walls, mm.
+        wall_mm: f64,
+    },
+}
+
+impl Profile {
+    /// Checks the dimensions; the message says what is wrong.
+    pub fn validate(&self) -> Result<(), String> {
+        match *self {
+            Profile::Rect { width_mm, height_mm } => {
+                if !(width_mm.is_finite() && height_mm.is_finite() && width_mm > 0.0 && height_mm > 0.0)
+                {
+                    return Err(format!(
+                        "rectangular profile needs positive width and height, got {width_mm} x {height_mm}"
+                    ));
+                }
+            }
+            Profile::Arch { width_mm, height_mm, wall_mm } => {
+                if !(width_mm.is_finite() && height_mm.is_finite() && wall_mm.is_finite()) {
+                    return Err("arch profile dimensions must be finite".into());
+                }
+                if width_mm <= 0.0 || wall_mm < 0.0 || height_mm <= wall_mm {
+                    return Err(format!(
+                        "arch profile needs width > 0 and 0 <= wall < height, got width {width_mm}, height {height_mm}, wall {wall_mm}"
+                    ));
+                }
+                if height_mm - wall_mm > width_mm / 2.0 + 1e-9 {
+                    return Err(format!(
+                        "arch rise {} exceeds half the width {}: a circular arch over the full width cannot be that high",
+                        height_mm - wall_mm,
+                        width_mm / 2.0
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Full width, mm.
+    pub fn width(&self) -> f64 {
+        match *self {
+            Profile::Rect { width_mm, .. } | Profile::Arch { width_mm, .. } => width_mm,
+        }
+    }
+
+    /// Full height, mm.
+    pub fn height(&self) -> f64 {
+        match *self {
+            Profile::Rect { height_mm, .. } | Profile::Arch { height_mm, .. } => height_mm,
+        }
+    }
+
+    /// Area of the cross-section, mm².
+    pub fn area(&self) -> f64 {
+        match *self {
+            Profile::Rect { width_mm, height_mm } => width_mm * height_mm,
+            Profile::Arch { width_mm, height_mm, wall_mm } => {
+                let (r, _) = arch_circle(width_mm, height_mm - wall_mm);
+                let half_angle = (width_mm / 2.0 / r).asin();
+                let segment = r * r * (half_angle - half_angle.sin() * half_angle.cos());
+                width_mm * wall_mm + segment
+            }
+        }
+    }
+
+    /// The roof or wall height at lateral position `x` (mm), or `None` outside the width.
+    pub fn roof_at(&self, x: f64) -> Option<f64> {
+        let half = self.width() / 2.0;
+        if x.abs() > half {
+            return None;
+        }
+        Some(match *self {
+            Profile::Rect { height_mm, .. } => height_mm,
+            Profile::Arch { width_mm, height_mm, wall_mm } => {
+                let (r, yc) = arch_circle(width_mm, height_mm - wall_mm);
+                wall_mm + yc + (r * r - x * x).max(0.0).sqrt()
+            }
+        })
+    }
+
+    /// Whether face point `p` (X_G, Y_G in mm) lies inside or on the profile.
+    pub fn contains(&self, p: Vector2<f64>) -> bool {
+        p.y >= 0.0 && self.roof_at(p.x).is_some_and(|roof| p.y <= roof)
+    }
+
+    /// A closed outline, counter-clockwise seen looking at the face (first point not
+    /// repeated), with the arch split into `arch_segments` chords.
+    pub fn outline(&self, arch_segments: usize) -> Vec<Vector2<f64>> {
+        let half = self.width() / 2.0;
+        match *self {
+            Profile::Rect { height_mm, .. } => vec![
+                Vector2::new(-half, 0.0),
+                Vector2::new(half, 0.0),
+                Vector2::new(half, height_mm),
+                Vector2::new(-half, height_mm),
+            ],
+            Profile::Arch { width_mm, height_mm, wall_mm } => {
+                let (r, yc) = arch_circle(width_mm, height_mm - wall_mm);
+                let half_angle = (half / r).asin();
+                let n = arch_segments.max(2);
+                let mut pts = vec![Vector2::new(-half, 0.0), Vector2::new(half, 0.0)];
+                for k in 0..=n {
+                    // From the +X spring line over the crown to the −X spring line.
+                    let a = std::f64::consts::FRAC_PI_2 - half_angle + 2.0 * half_angle * k as f64 / n as f64;
+                    pts.push(Vector2::new(r * a.cos(), wall_mm + yc + r * a.sin()));
+                }
+                pts
+            }
+        }
+    }
+}
+
+/// Radius and centre height (above the spring line) of a circular arch of chord `width`
+/// and rise `rise`.
+fn arch_circle(width: f64, rise: f64) -> (f64, f64) {
+    let r = (width * width / 4.0 + rise * rise) / (2.0 * rise);
+    (r, rise - r)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const PAPER: Profile = Profile::Arch { width_mm: 4800.0, height_mm: 3600.0, wall_mm: 1200.0 };
+
+    #[test]
+    fn semicircular_arch_has_crown_at_full_height_and_spring_at_wall() {
+        assert!((PAPER.roof_at(0.0).unwrap() - 3600.0).abs() < 1e-9);
+        assert!((PAPER.roof_at(2400.0).unwrap() - 1200.0).abs() < 1e-9);
+        // 45° on a 2.4 m semicircle.
+        let x = 2400.0 * std::f64::consts::FRAC_1_SQRT_2;
+        assert!((PAPER.roof_at(x).unwrap() - (1200.0 + x)).abs() < 1e-9);
+    }
+
+    #[test]
+    fn paper_profile_area_is_walls_plus_half_disc() {
+        let expected = 4800.0 * 1200.0 + std::f64::consts::PI * 2400.0 * 2400.0 / 2.0;
+        assert!((PAPER.area() - expected).abs() < 1e-3);
+    }
+
+    #[test]
+    fn contains_rejects_points_outside_and_accepts_inside() {
+        assert!(PAPER.contains(Vector2::new(0.0, 3599.0)));
+        assert!(!PAPER.contains(Vector2::new(0.0, 3601.0)));
+        assert!(!PAPER.contains(Vector2::new(2401.0, 100.0)));
+        assert!(!PAPER.contains(Vector2::new(0.0, -1.0)));
+        assert!(!PAPER.contains(Vector2::new(2300.0, 3000.0)));
+    }
+
+    #[test]
+    fn outline_vertices_lie_on_the_profile() {
+        for p in PAPER.outline(32) {
+            let roof = PAPER.roof_at(p.x).unwrap();
+            assert!(p.y.abs() < 1e-9 || (p.y - roof).abs() < 1e-6, "{p:?}");
+        }
+    }
+}
