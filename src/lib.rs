@@ -2,8 +2,8 @@
 //!
 //! The library core owns the rig model, boom kinematics, carriage positioning (Wu & Gong
 //! 2019), inverse kinematics and, later, planning. It does no IO: it takes and returns
-//! values. The `jumbo` binary (see `src/main.rs` and [`cli`]) parses arguments, reads and
-//! writes files and prints.
+//! values. The `jumbo` binary (`src/main.rs` and its `cli` module) parses arguments, reads
+//! and writes files and prints.
 //!
 //! Inside the core, lengths are millimetres and angles are radians. Degrees appear only in
 //! the file formats and at the command line, and are converted once, at load time.

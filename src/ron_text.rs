@@ -34,14 +34,12 @@ impl RonError {
 
 /// Parses `text` (named `source_name` in errors) as a `T`.
 pub fn parse<T: DeserializeOwned>(text: &str, source_name: &str) -> Result<T, RonError> {
-    let options = ron::Options::default()
-        .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
-    options
-        .from_str::<T>(text)
-        .map_err(|e| RonError {
-            source_name: source_name.to_string(),
-            line: e.span.start.line,
-            column: e.span.start.col,
-            message: e.code.to_string(),
-        })
+    let options =
+        ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
+    options.from_str::<T>(text).map_err(|e| RonError {
+        source_name: source_name.to_string(),
+        line: e.span.start.line,
+        column: e.span.start.col,
+        message: e.code.to_string(),
+    })
 }

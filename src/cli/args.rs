@@ -5,7 +5,10 @@
 pub fn readings(text: &str) -> Result<[f64; 6], String> {
     let parts: Vec<&str> = text.split(',').map(str::trim).collect();
     if parts.len() != 6 {
-        return Err(format!("expected 6 comma-separated readings (r1..r5 in deg, r6 in mm), got {}", parts.len()));
+        return Err(format!(
+            "expected 6 comma-separated readings (r1..r5 in deg, r6 in mm), got {}",
+            parts.len()
+        ));
     }
     let mut out = [0.0; 6];
     for (i, p) in parts.iter().enumerate() {
@@ -16,12 +19,23 @@ pub fn readings(text: &str) -> Result<[f64; 6], String> {
 
 /// Parses one finite number.
 pub fn finite(text: &str) -> Result<f64, String> {
-    let v: f64 = text.trim().parse().map_err(|_| format!("'{text}' is not a number"))?;
-    if v.is_finite() { Ok(v) } else { Err(format!("'{text}' is not a finite number")) }
+    let v: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("'{text}' is not a number"))?;
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(format!("'{text}' is not a finite number"))
+    }
 }
 
 /// Parses a positive finite number.
 pub fn positive(text: &str) -> Result<f64, String> {
     let v = finite(text)?;
-    if v > 0.0 { Ok(v) } else { Err(format!("'{text}' must be positive")) }
+    if v > 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("'{text}' must be positive"))
+    }
 }

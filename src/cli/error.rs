@@ -21,7 +21,10 @@ pub enum CliError {
 impl CliError {
     /// A bad-input error from anything displayable.
     pub fn input(e: impl std::fmt::Display) -> CliError {
-        CliError::Input { message: e.to_string(), snippet: None }
+        CliError::Input {
+            message: e.to_string(),
+            snippet: None,
+        }
     }
 
     /// A bad-input error from a RON error, with the source line underlined.
@@ -30,7 +33,10 @@ impl CliError {
             let caret = " ".repeat(e.column.saturating_sub(1)) + "^";
             format!("  {line}\n  {caret}")
         });
-        CliError::Input { message: e.to_string(), snippet }
+        CliError::Input {
+            message: e.to_string(),
+            snippet,
+        }
     }
 
     /// The process exit code.

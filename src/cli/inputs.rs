@@ -46,7 +46,9 @@ pub fn read_text(path: &Path) -> Result<String, CliError> {
 }
 
 fn load_rig(path: Option<&Path>) -> Result<Rig, CliError> {
-    let Some(path) = path else { return Ok(jumbo::rig::paper_rig()) };
+    let Some(path) = path else {
+        return Ok(jumbo::rig::paper_rig());
+    };
     let text = read_text(path)?;
     jumbo::rig::from_ron(&text, &path.display().to_string()).map_err(|e| match e {
         RigLoadError::Syntax(r) => CliError::ron(&r, &text),
@@ -55,7 +57,9 @@ fn load_rig(path: Option<&Path>) -> Result<Rig, CliError> {
 }
 
 fn load_site(path: Option<&Path>) -> Result<Site, CliError> {
-    let Some(path) = path else { return Ok(jumbo::site::paper_site()) };
+    let Some(path) = path else {
+        return Ok(jumbo::site::paper_site());
+    };
     let text = read_text(path)?;
     jumbo::site::from_ron(&text, &path.display().to_string()).map_err(|e| match e {
         SiteLoadError::Syntax(r) => CliError::ron(&r, &text),
@@ -70,9 +74,11 @@ fn load_obs(a: &SourceArgs) -> Result<Observation, CliError> {
             jumbo::obs::from_ron(&text, &path.display().to_string())
                 .map_err(|e| CliError::ron(&e, &text))?
         }
-        None if a.left.is_some() || a.right.is_some() => {
-            Observation { left: None, right: None, total_station: None }
-        }
+        None if a.left.is_some() || a.right.is_some() => Observation {
+            left: None,
+            right: None,
+            total_station: None,
+        },
         None => jumbo::obs::paper_observation(),
     };
     let tuple = |r: [f64; 6]| (r[0], r[1], r[2], r[3], r[4], r[5]);

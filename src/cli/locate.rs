@@ -106,7 +106,10 @@ pub fn run(a: &LocateArgs) -> Result<(), CliError> {
             Method::Single(..) => locate(&inputs, &Method::Dual(RootRule::Agreement)).ok(),
             _ => None,
         };
-        print!("{}", report::location_text(&loc, &inputs, reference.as_ref()));
+        print!(
+            "{}",
+            report::location_text(&loc, &inputs, reference.as_ref())
+        );
     }
     Ok(())
 }

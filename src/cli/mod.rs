@@ -13,8 +13,6 @@ mod report;
 
 use clap::{Parser, Subcommand};
 
-pub use error::CliError;
-
 /// Offline planner for twin-boom rock-drilling jumbos.
 #[derive(Debug, Parser)]
 #[command(name = "jumbo", version, about, long_about = None)]

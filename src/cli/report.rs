@@ -10,7 +10,11 @@ use serde_json::{Value, json};
 
 fn pose_rows(p: &Pose) -> Value {
     let m = p.to_homogeneous();
-    Value::Array((0..4).map(|r| json!([m[(r, 0)], m[(r, 1)], m[(r, 2)], m[(r, 3)]])).collect())
+    Value::Array(
+        (0..4)
+            .map(|r| json!([m[(r, 0)], m[(r, 1)], m[(r, 2)], m[(r, 3)]]))
+            .collect(),
+    )
 }
 
 fn deg(v: Option<f64>) -> Option<f64> {
@@ -82,8 +86,17 @@ fn write_pose(out: &mut String, title: &str, p: &Pose) {
 /// against, when both booms' readings were given.
 pub fn location_text(loc: &Location, inputs: &Inputs, reference: Option<&Location>) -> String {
     let mut out = String::new();
-    let _ = writeln!(out, "jumbo locate: method {}  (rig {}, site {})", loc.method, inputs.rig.id, inputs.site.name);
-    let _ = writeln!(out, "  O_C on the face   U = {}   V = {}", opt(loc.u, "mm", 2), opt(loc.v, "mm", 2));
+    let _ = writeln!(
+        out,
+        "jumbo locate: method {}  (rig {}, site {})",
+        loc.method, inputs.rig.id, inputs.site.name
+    );
+    let _ = writeln!(
+        out,
+        "  O_C on the face   U = {}   V = {}",
+        opt(loc.u, "mm", 2),
+        opt(loc.v, "mm", 2)
+    );
     let _ = writeln!(out, "  offset from axis  E = {}", opt(loc.e, "mm", 2));
     let _ = writeln!(out, "  muck height       H = {}", opt(loc.h, "mm", 2));
     let _ = writeln!(
@@ -92,9 +105,23 @@ pub fn location_text(loc: &Location, inputs: &Inputs, reference: Option<&Locatio
         opt(deg(loc.theta_left), "deg", 3),
         opt(deg(loc.theta_right), "deg", 3)
     );
-    let _ = writeln!(out, "  pitch, roll       {} , {}", opt(deg(loc.pitch), "deg", 3), opt(deg(loc.roll), "deg", 3));
-    let _ = writeln!(out, "  L_L, L_R          {} , {}", opt(loc.l_left, "mm", 2), opt(loc.l_right, "mm", 2));
-    let _ = writeln!(out, "  face: left ahead of right by {}", opt(loc.left_ahead, "mm", 2));
+    let _ = writeln!(
+        out,
+        "  pitch, roll       {} , {}",
+        opt(deg(loc.pitch), "deg", 3),
+        opt(deg(loc.roll), "deg", 3)
+    );
+    let _ = writeln!(
+        out,
+        "  L_L, L_R          {} , {}",
+        opt(loc.l_left, "mm", 2),
+        opt(loc.l_right, "mm", 2)
+    );
+    let _ = writeln!(
+        out,
+        "  face: left ahead of right by {}",
+        opt(loc.left_ahead, "mm", 2)
+    );
     if let Some(d) = &loc.dual {
         let root = if d.took_lower { "lower" } else { "upper" };
         let rule = match d.rule {
@@ -111,18 +138,43 @@ pub fn location_text(loc: &Location, inputs: &Inputs, reference: Option<&Locatio
         );
     }
     if let Some(r) = &loc.residual {
-        let verdict = if r.consistent { "consistent" } else { "NOT consistent" };
+        let verdict = if r.consistent {
+            "consistent"
+        } else {
+            "NOT consistent"
+        };
         let _ = writeln!(
             out,
             "  fit: {verdict} (max |r/sigma| = {:.2}, tolerance {:.2}; rms {:.2}; {} iterations)",
             r.max_normalized, r.tolerance, r.rms_normalized, r.iterations
         );
         for c in &r.conditions {
-            let _ = writeln!(out, "    {:5} {:9} {:10.4} {:3}  ({:+.2} sigma)", c.side.name(), c.name, c.value, c.unit, c.normalized);
+            let _ = writeln!(
+                out,
+                "    {:5} {:9} {:10.4} {:3}  ({:+.2} sigma)",
+                c.side.name(),
+                c.name,
+                c.value,
+                c.unit,
+                c.normalized
+            );
+        }
+    }
+    for (side, p) in ["L", "R"].iter().zip(&loc.carriage_in_laser) {
+        if let Some(p) = p {
+            write_pose(
+                &mut out,
+                &format!("T_C^{side} (carriage in the {side} laser frame at theta = 0, eq. 6)"),
+                p,
+            );
         }
     }
     if let Some(p) = &loc.carriage_in_face {
-        write_pose(&mut out, "T_C^G (carriage in face frame, mm; z = 0 at the left laser's face point)", p);
+        write_pose(
+            &mut out,
+            "T_C^G (carriage in face frame, mm; z = 0 at the left laser's face point)",
+            p,
+        );
     }
     if let Some(p) = &loc.pose_left {
         write_pose(&mut out, "T_C^GL", p);
@@ -138,7 +190,13 @@ pub fn location_text(loc: &Location, inputs: &Inputs, reference: Option<&Locatio
 
 /// For a single-boom location: how far a hole at the other laser point lands if the dual
 /// method's θ on the positioning side is the truth (eq. 10: a rotation about the laser).
-fn far_side_error(out: &mut String, loc: &Location, reference: &Location, est: &Pose, inputs: &Inputs) {
+fn far_side_error(
+    out: &mut String,
+    loc: &Location,
+    reference: &Location,
+    est: &Pose,
+    inputs: &Inputs,
+) {
     let (side, truth) = if loc.theta_left.is_some() {
         (Side::Left, reference.pose_left.as_ref())
     } else {
@@ -147,7 +205,11 @@ fn far_side_error(out: &mut String, loc: &Location, reference: &Location, est: &
     let (Some(truth), Some(theta), Some(theta_true)) = (
         truth,
         loc.theta_left.or(loc.theta_right),
-        if side == Side::Left { reference.theta_left } else { reference.theta_right },
+        if side == Side::Left {
+            reference.theta_left
+        } else {
+            reference.theta_right
+        },
     ) else {
         return;
     };

@@ -36,7 +36,12 @@ pub struct AimError {
 
 /// The alignment task of `boom` in its base frame: laser at `laser` (X_G, Y_G in mm) and the
 /// face at Z_G = `face_z` there, for the carriage at `carriage_in_face`.
-pub fn alignment_task(boom: &Boom, carriage_in_face: &Pose, laser: Vector2<f64>, face_z: f64) -> Task {
+pub fn alignment_task(
+    boom: &Boom,
+    carriage_in_face: &Pose,
+    laser: Vector2<f64>,
+    face_z: f64,
+) -> Task {
     let base_in_face = carriage_in_face * Translation3::from(boom.base_in_carriage);
     let face_in_base = base_in_face.inverse();
     let axis = |e: Vector3<f64>| face_in_base.rotation * e;
@@ -46,11 +51,29 @@ pub fn alignment_task(boom: &Boom, carriage_in_face: &Pose, laser: Vector2<f64>,
     let bit = Vector3::zeros();
     Task {
         rows: [
-            Row::Axis { dir: xg, target: 0.0 },
-            Row::Axis { dir: yg, target: 0.0 },
-            Row::Point { on_feed: target, dir: xg, target: xg.dot(&laser_in_base) },
-            Row::Point { on_feed: target, dir: yg, target: yg.dot(&laser_in_base) },
-            Row::Point { on_feed: bit, dir: zg, target: zg.dot(&laser_in_base) },
+            Row::Axis {
+                dir: xg,
+                target: 0.0,
+            },
+            Row::Axis {
+                dir: yg,
+                target: 0.0,
+            },
+            Row::Point {
+                on_feed: target,
+                dir: xg,
+                target: xg.dot(&laser_in_base),
+            },
+            Row::Point {
+                on_feed: target,
+                dir: yg,
+                target: yg.dot(&laser_in_base),
+            },
+            Row::Point {
+                on_feed: bit,
+                dir: zg,
+                target: zg.dot(&laser_in_base),
+            },
         ],
         forward: zg,
     }
@@ -83,7 +106,11 @@ fn aim_error(boom: &Boom, q: &JointVector, error: &TaskError, opts: &IkOptions) 
         side: boom.side,
         position_mm: error.position_mm,
         angle_deg: error.angle_rad.to_degrees(),
-        limited: if limited.is_empty() { "none".into() } else { limited.join(", ") },
+        limited: if limited.is_empty() {
+            "none".into()
+        } else {
+            limited.join(", ")
+        },
         best: *q,
     }
 }

@@ -82,7 +82,9 @@ pub fn solve(boom: &Boom, task: &Task, warm: Option<&JointVector>, opts: &IkOpti
         tried += 1;
         let attempt = run(boom, task, &bounds.clamp(&seed), &pref, &bounds, opts);
         iterations += attempt.iterations;
-        let better = best.as_ref().is_none_or(|b| score(&attempt.error) < score(&b.error));
+        let better = best
+            .as_ref()
+            .is_none_or(|b| score(&attempt.error) < score(&b.error));
         if attempt.solved || better {
             best = Some(attempt);
         }
@@ -117,7 +119,11 @@ impl Bounds {
         let mut lo = [0.0; JOINTS];
         let mut hi = [0.0; JOINTS];
         for (i, j) in boom.joints.iter().enumerate() {
-            let m = if j.kind.is_revolute() { opts.margin_rad } else { opts.margin_mm };
+            let m = if j.kind.is_revolute() {
+                opts.margin_rad
+            } else {
+                opts.margin_mm
+            };
             let m = m.clamp(0.0, 0.49 * j.span());
             lo[i] = j.min + m;
             hi[i] = j.max - m;
@@ -177,7 +183,11 @@ fn run(
         for i in 0..JOINTS {
             largest = largest.max(step[i].abs());
         }
-        let shrink = if largest > MAX_STEP { MAX_STEP / largest } else { 1.0 };
+        let shrink = if largest > MAX_STEP {
+            MAX_STEP / largest
+        } else {
+            1.0
+        };
         for i in 0..JOINTS {
             q[i] = (q[i] + shrink * step[i] * span[i]).clamp(bounds.lo[i], bounds.hi[i]);
         }
@@ -189,10 +199,19 @@ fn run(
         }
     }
     let solved = meets(&error, opts);
-    IkOutcome { joints: q, error, solved, iterations, seeds_tried: 1 }
+    IkOutcome {
+        joints: q,
+        error,
+        solved,
+        iterations,
+        seeds_tried: 1,
+    }
 }
 
-fn scale_columns(jac: &SMatrix<f64, ROWS, JOINTS>, span: &[f64; JOINTS]) -> SMatrix<f64, ROWS, JOINTS> {
+fn scale_columns(
+    jac: &SMatrix<f64, ROWS, JOINTS>,
+    span: &[f64; JOINTS],
+) -> SMatrix<f64, ROWS, JOINTS> {
     let mut s = *jac;
     for i in 0..JOINTS {
         let mut c = s.column_mut(i);
@@ -225,7 +244,11 @@ fn constrained_step(
             let new = q[i] + step[i] * span[i];
             if new < bounds.lo[i] - 1e-12 || new > bounds.hi[i] + 1e-12 {
                 free[i] = false;
-                let bound = if new < bounds.lo[i] { bounds.lo[i] } else { bounds.hi[i] };
+                let bound = if new < bounds.lo[i] {
+                    bounds.lo[i]
+                } else {
+                    bounds.hi[i]
+                };
                 fixed_step[i] = (bound - q[i]) / span[i];
                 pinned_any = true;
             }
@@ -255,12 +278,22 @@ fn masked_step(
     // The pinned joints' moves change the residual the free joints must cancel.
     let rhs = -(r + jac * fixed);
     let jjt = jf * jf.transpose();
-    let damping = 1e-12 * (1.0 + jjt.trace()) + 1e-9;
-    let mut a = jjt;
-    for k in 0..ROWS {
-        a[(k, k)] += damping;
+    // Damping only for numerical safety: any more biases the fixed point, because the
+    // null-space projection below would leak a fraction damping/σ² of the pull into the
+    // task. Near a singularity (Cholesky fails) the damping grows until it factors.
+    let mut chol = None;
+    for relative in [1e-15, 1e-10, 1e-6, 1e-3] {
+        let mut a = jjt;
+        let damping = relative * (1.0 + jjt.trace());
+        for k in 0..ROWS {
+            a[(k, k)] += damping;
+        }
+        chol = a.cholesky();
+        if chol.is_some() {
+            break;
+        }
     }
-    let Some(chol) = a.cholesky() else {
+    let Some(chol) = chol else {
         return [0.0; JOINTS];
     };
     let task = jf.transpose() * chol.solve(&rhs);

@@ -64,11 +64,29 @@ impl Task {
         let origin = Vector3::zeros();
         Task {
             rows: [
-                Row::Point { on_feed: origin, dir: Vector3::x(), target: collar.x },
-                Row::Point { on_feed: origin, dir: Vector3::y(), target: collar.y },
-                Row::Point { on_feed: origin, dir: Vector3::z(), target: collar.z },
-                Row::Axis { dir: e1, target: 0.0 },
-                Row::Axis { dir: e2, target: 0.0 },
+                Row::Point {
+                    on_feed: origin,
+                    dir: Vector3::x(),
+                    target: collar.x,
+                },
+                Row::Point {
+                    on_feed: origin,
+                    dir: Vector3::y(),
+                    target: collar.y,
+                },
+                Row::Point {
+                    on_feed: origin,
+                    dir: Vector3::z(),
+                    target: collar.z,
+                },
+                Row::Axis {
+                    dir: e1,
+                    target: 0.0,
+                },
+                Row::Axis {
+                    dir: e2,
+                    target: 0.0,
+                },
             ],
             forward: u,
         }
@@ -83,7 +101,11 @@ impl Task {
         let mut z_jac = None;
         for (k, row) in self.rows.iter().enumerate() {
             match *row {
-                Row::Point { on_feed, dir, target } => {
+                Row::Point {
+                    on_feed,
+                    dir,
+                    target,
+                } => {
                     let p = feed * nalgebra::Point3::from(on_feed);
                     r[k] = dir.dot(&p.coords) - target;
                     let jp = chain.point_jacobian(&p.coords);
@@ -107,7 +129,11 @@ impl Task {
         let mut axis2 = 0.0;
         for row in &self.rows {
             match *row {
-                Row::Point { on_feed, dir, target } => {
+                Row::Point {
+                    on_feed,
+                    dir,
+                    target,
+                } => {
                     let p = feed * nalgebra::Point3::from(on_feed);
                     pos2 += (dir.dot(&p.coords) - target).powi(2);
                 }
@@ -118,13 +144,20 @@ impl Task {
         if z6.dot(&self.forward) < 0.0 {
             angle = std::f64::consts::PI - angle;
         }
-        TaskError { position_mm: pos2.sqrt(), angle_rad: angle }
+        TaskError {
+            position_mm: pos2.sqrt(),
+            angle_rad: angle,
+        }
     }
 }
 
 /// Two unit vectors completing `u` to an orthonormal basis, chosen deterministically.
 pub fn orthonormal_pair(u: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
-    let helper = if u.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() };
+    let helper = if u.x.abs() < 0.9 {
+        Vector3::x()
+    } else {
+        Vector3::y()
+    };
     let e1 = u.cross(&helper).normalize();
     let e2 = u.cross(&e1);
     (e1, e2)

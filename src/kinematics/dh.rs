@@ -19,17 +19,7 @@ pub fn link_transform(joint: &Joint, q: f64) -> Pose {
 pub fn modified_dh(alpha_prev: f64, a_prev: f64, theta: f64, d: f64) -> Pose {
     let (sa, ca) = alpha_prev.sin_cos();
     let (st, ct) = theta.sin_cos();
-    let rot = Matrix3::new(
-        ct,
-        -st,
-        0.0,
-        st * ca,
-        ct * ca,
-        -sa,
-        st * sa,
-        ct * sa,
-        ca,
-    );
+    let rot = Matrix3::new(ct, -st, 0.0, st * ca, ct * ca, -sa, st * sa, ct * sa, ca);
     let pos = Vector3::new(a_prev, -d * sa, d * ca);
     Pose::from_parts(
         Translation3::from(pos),

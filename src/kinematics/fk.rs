@@ -60,7 +60,10 @@ impl Boom {
             acc *= link_transform(joint, q[i]);
             frames[i] = acc;
         }
-        Chain { frames, revolute: std::array::from_fn(|i| self.joints[i].kind.is_revolute()) }
+        Chain {
+            frames,
+            revolute: std::array::from_fn(|i| self.joints[i].kind.is_revolute()),
+        }
     }
 
     /// T_6^0: the feed end (bit) in the boom base frame.
@@ -91,7 +94,10 @@ mod tests {
             assert!((r.column(1) - Vector3::z()).norm() < 1e-12);
             assert!((r.column(2) - Vector3::x()).norm() < 1e-12);
             let p = t.translation.vector;
-            assert!((p - Vector3::new(4653.0, 0.0, 476.0)).norm() < 1e-9, "bit at reference: {p}");
+            assert!(
+                (p - Vector3::new(4653.0, 0.0, 476.0)).norm() < 1e-9,
+                "bit at reference: {p}"
+            );
         }
     }
 
@@ -102,7 +108,12 @@ mod tests {
         let q = [0.3, 1.4, 3.3, 1.7, 1.2, 2100.0];
         let chain = boom.chain(&q);
         let p = chain.feed_in_base().translation.vector;
-        let z = chain.feed_in_base().rotation.matrix().column(2).into_owned();
+        let z = chain
+            .feed_in_base()
+            .rotation
+            .matrix()
+            .column(2)
+            .into_owned();
         let jp = chain.point_jacobian(&p);
         let jz = chain.direction_jacobian(&z);
         for i in 0..6 {
@@ -115,7 +126,11 @@ mod tests {
             let tm = boom.feed_in_base(&qm);
             let dp = (tp.translation.vector - tm.translation.vector) / (2.0 * h);
             let dz = (tp.rotation.matrix().column(2) - tm.rotation.matrix().column(2)) / (2.0 * h);
-            assert!((dp - jp.column(i)).norm() < 1e-4 * (1.0 + dp.norm()), "joint {i}: {dp} vs {}", jp.column(i));
+            assert!(
+                (dp - jp.column(i)).norm() < 1e-4 * (1.0 + dp.norm()),
+                "joint {i}: {dp} vs {}",
+                jp.column(i)
+            );
             assert!((dz - jz.column(i)).norm() < 1e-6, "joint {i}");
         }
     }

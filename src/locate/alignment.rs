@@ -42,7 +42,11 @@ impl Alignment {
 }
 
 /// The alignment of `side`, or an error if its readings are missing or out of range.
-pub fn of_side(inputs: &Inputs, side: Side, method: &'static str) -> Result<Alignment, LocateError> {
+pub fn of_side(
+    inputs: &Inputs,
+    side: Side,
+    method: &'static str,
+) -> Result<Alignment, LocateError> {
     let readings = match side {
         Side::Left => inputs.left,
         Side::Right => inputs.right,

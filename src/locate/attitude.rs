@@ -22,5 +22,18 @@ pub fn halfway(a: &Rotation3<f64>, b: &Rotation3<f64>) -> Rotation3<f64> {
 
 /// The angle of the rotation taking `a` to `b`, radians.
 pub fn angle_between(a: &Rotation3<f64>, b: &Rotation3<f64>) -> f64 {
-    (a.inverse() * b).angle()
+    rotation_angle(&(a.inverse() * b))
+}
+
+/// The angle of a rotation, radians, accurate near 0 and never NaN:
+/// atan2(|axis part|, trace − 1), both sides being twice sin and cos of the angle.
+pub fn rotation_angle(r: &Rotation3<f64>) -> f64 {
+    let m = r.matrix();
+    let s = nalgebra::Vector3::new(
+        m[(2, 1)] - m[(1, 2)],
+        m[(0, 2)] - m[(2, 0)],
+        m[(1, 0)] - m[(0, 1)],
+    )
+    .norm();
+    s.atan2(m.trace() - 1.0)
 }

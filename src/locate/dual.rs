@@ -58,7 +58,14 @@ fn at_root(root: Vector2<f64>, left: &Alignment, right: &Alignment) -> RootPose 
     let pose_left = left.carriage_in_face(theta_left);
     let pose_right = right.carriage_in_face(theta_right);
     let disagreement = angle_between(&pose_left.rotation, &pose_right.rotation);
-    RootPose { root, theta_left, theta_right, left: pose_left, right: pose_right, disagreement }
+    RootPose {
+        root,
+        theta_left,
+        theta_right,
+        left: pose_left,
+        right: pose_right,
+        disagreement,
+    }
 }
 
 /// Locates with both booms.
@@ -94,6 +101,7 @@ pub fn locate(inputs: &Inputs, rule: RootRule) -> Result<Location, LocateError> 
     loc.roll = Some(0.5 * (roll(&taken.left.rotation) + roll(&taken.right.rotation)));
     let rotation = halfway(&taken.left.rotation, &taken.right.rotation);
     loc.carriage_in_face = Some(Pose::from_parts(Translation3::new(u, v, z_left), rotation));
+    loc.carriage_in_laser = [Some(left.carriage_in_laser), Some(right.carriage_in_laser)];
     loc.pose_left = Some(taken.left);
     loc.pose_right = Some(taken.right);
     loc.dual = Some(DualDetails {

@@ -10,7 +10,7 @@
 //! Conditions are weighted by the expected errors `sigma_axis` and `sigma_mm`, and the fit is
 //! "consistent" when every normalised residual is within `tolerance`.
 
-use nalgebra::{Matrix3, SMatrix, SVector, Translation3, UnitQuaternion, Vector2, Vector3};
+use nalgebra::{Matrix3, SMatrix, SVector, Translation3, Vector2, Vector3};
 
 use super::alignment::{self, Alignment};
 use super::attitude::{pitch, roll};
@@ -32,7 +32,11 @@ pub struct FusedOptions {
 
 impl Default for FusedOptions {
     fn default() -> Self {
-        FusedOptions { sigma_axis: 0.1_f64.to_radians(), sigma_mm: 5.0, tolerance: 3.0 }
+        FusedOptions {
+            sigma_axis: 0.1_f64.to_radians(),
+            sigma_mm: 5.0,
+            tolerance: 3.0,
+        }
     }
 }
 
@@ -101,11 +105,31 @@ fn linearise(
         let target = s.rot * targets[k];
         let face_z = if k == 0 { 0.0 } else { s.z_right };
         let rows = [
-            (z6.x, -skew(&z6).row(0).into_owned(), Vector3::<f64>::zeros(), w.0),
+            (
+                z6.x,
+                -skew(&z6).row(0).into_owned(),
+                Vector3::<f64>::zeros(),
+                w.0,
+            ),
             (z6.y, -skew(&z6).row(1).into_owned(), Vector3::zeros(), w.0),
-            (target.x + s.t.x - a.laser.x, -skew(&target).row(0).into_owned(), Vector3::x(), w.1),
-            (target.y + s.t.y - a.laser.y, -skew(&target).row(1).into_owned(), Vector3::y(), w.1),
-            (bit.z + s.t.z - face_z, -skew(&bit).row(2).into_owned(), Vector3::z(), w.1),
+            (
+                target.x + s.t.x - a.laser.x,
+                -skew(&target).row(0).into_owned(),
+                Vector3::x(),
+                w.1,
+            ),
+            (
+                target.y + s.t.y - a.laser.y,
+                -skew(&target).row(1).into_owned(),
+                Vector3::y(),
+                w.1,
+            ),
+            (
+                bit.z + s.t.z - face_z,
+                -skew(&bit).row(2).into_owned(),
+                Vector3::z(),
+                w.1,
+            ),
         ];
         for (i, (value, d_rot, d_t, weight)) in rows.into_iter().enumerate() {
             r[base + i] = value;
@@ -152,12 +176,23 @@ pub fn locate(inputs: &Inputs, opts: &FusedOptions) -> Result<Location, LocateEr
         s.rot = nalgebra::Rotation3::new(rot_step) * s.rot;
         s.t += Vector3::new(step[3], step[4], step[5]);
         s.z_right += step[6];
-        if rot_step.norm() < 1e-15 && Vector3::new(step[3], step[4], step[5]).norm() < 1e-11 && step[6].abs() < 1e-11 {
+        if rot_step.norm() < 1e-15
+            && Vector3::new(step[3], step[4], step[5]).norm() < 1e-11
+            && step[6].abs() < 1e-11
+        {
             break;
         }
     }
     let (r, _) = linearise(&s, sides, targets, w);
-    Ok(location_of(inputs, &s, &r, opts, w, iterations, [&left, &right]))
+    Ok(location_of(
+        inputs,
+        &s,
+        &r,
+        opts,
+        w,
+        iterations,
+        [&left, &right],
+    ))
 }
 
 fn initial_state(inputs: &Inputs, left: &Alignment) -> Result<State, LocateError> {
@@ -173,7 +208,11 @@ fn initial_state(inputs: &Inputs, left: &Alignment) -> Result<State, LocateError
         // With inconsistent readings the circles may miss; start from the left boom alone.
         Err(LocateError::NoIntersection { .. }) => {
             let pose = left.carriage_in_face(0.0);
-            Ok(State { rot: pose.rotation, t: pose.translation.vector, z_right: 0.0 })
+            Ok(State {
+                rot: pose.rotation,
+                t: pose.translation.vector,
+                z_right: 0.0,
+            })
         }
         Err(e) => Err(e),
     }
@@ -197,11 +236,20 @@ fn location_of(
             } else {
                 (raw, "mm", w.1)
             };
-            conditions.push(Condition { side, name, value, unit, normalized: raw * weight });
+            conditions.push(Condition {
+                side,
+                name,
+                value,
+                unit,
+                normalized: raw * weight,
+            });
         }
     }
     let rms = (conditions.iter().map(|c| c.normalized.powi(2)).sum::<f64>() / M as f64).sqrt();
-    let max = conditions.iter().map(|c| c.normalized.abs()).fold(0.0, f64::max);
+    let max = conditions
+        .iter()
+        .map(|c| c.normalized.abs())
+        .fold(0.0, f64::max);
     let pose = Pose::from_parts(Translation3::from(s.t), s.rot);
     let mut loc = Location::empty("fused");
     let (u, v) = (s.t.x, s.t.y);
@@ -218,6 +266,10 @@ fn location_of(
     loc.theta_left = Some(theta_of(sides[0], &pose));
     loc.theta_right = Some(theta_of(sides[1], &pose));
     loc.carriage_in_face = Some(pose);
+    loc.carriage_in_laser = [
+        Some(sides[0].carriage_in_laser),
+        Some(sides[1].carriage_in_laser),
+    ];
     loc.residual = Some(FusedResidual {
         conditions,
         rms_normalized: rms,
@@ -233,6 +285,5 @@ fn location_of(
 /// the fitted O_C as seen from the laser.
 fn theta_of(a: &Alignment, pose: &Pose) -> f64 {
     let to = Vector2::new(pose.translation.vector.x, pose.translation.vector.y) - a.laser;
-    let _ = UnitQuaternion::<f64>::identity();
     dual::signed_angle(a.offset(), to)
 }

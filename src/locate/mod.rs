@@ -86,6 +86,8 @@ pub struct Location {
     pub residual: Option<FusedResidual>,
     /// Root choice and orientation disagreement (dual only).
     pub dual: Option<DualDetails>,
+    /// T_C^L and T_C^R at θ = 0 (eq. 6), for the booms the method used.
+    pub carriage_in_laser: [Option<Pose>; 2],
 }
 
 impl Location {
@@ -109,6 +111,7 @@ impl Location {
             pose_right: None,
             residual: None,
             dual: None,
+            carriage_in_laser: [None, None],
         }
     }
 }
@@ -142,10 +145,14 @@ pub enum LocateError {
         why: &'static str,
     },
     /// The total-station method was chosen but no survey was given.
-    #[error("method total-station needs total-station points (an observation file with total_station)")]
+    #[error(
+        "method total-station needs total-station points (an observation file with total_station)"
+    )]
     MissingSurvey,
     /// A measured roll that no rotation about the laser can produce.
-    #[error("a carriage roll of {roll_deg:.3} deg cannot be reached by turning about the {side} laser")]
+    #[error(
+        "a carriage roll of {roll_deg:.3} deg cannot be reached by turning about the {side} laser"
+    )]
     RollUnreachable {
         /// The boom.
         side: Side,

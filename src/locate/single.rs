@@ -39,6 +39,7 @@ pub fn locate(inputs: &Inputs, side: Side, theta: ThetaSource) -> Result<Locatio
     loc.v = Some(o_c.y);
     loc.e = Some(o_c.x);
     loc.h = Some(o_c.y - inputs.rig.carriage_height);
+    loc.carriage_in_laser[usize::from(side == Side::Right)] = Some(a.carriage_in_laser);
     match side {
         Side::Left => {
             loc.theta_left = Some(theta);
@@ -68,7 +69,9 @@ pub fn theta_for_roll(a: &alignment::Alignment, roll_rad: f64) -> Option<f64> {
     }
     let phi = ay.atan2(ax);
     let base = (want / rho).asin();
-    let wrap = |t: f64| (t + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
+    let wrap = |t: f64| {
+        (t + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
+    };
     let c1 = wrap(base - phi);
     let c2 = wrap(std::f64::consts::PI - base - phi);
     Some(if c1.abs() <= c2.abs() { c1 } else { c2 })

@@ -12,16 +12,24 @@ pub fn locate(s: &TotalStation, carriage_height: f64) -> Result<Location, Locate
     let m = |p: (f64, f64, f64)| (p.0 * 1000.0, p.1 * 1000.0, p.2 * 1000.0);
     let (wl, wr, w1, w2) = (m(s.w_left_m), m(s.w_right_m), m(s.w_front_m), m(s.w_back_m));
     let all = [wl, wr, w1, w2];
-    if !all.iter().all(|p| p.0.is_finite() && p.1.is_finite() && p.2.is_finite())
+    if !all
+        .iter()
+        .all(|p| p.0.is_finite() && p.1.is_finite() && p.2.is_finite())
         || !s.reference_line_offset_mm.is_finite()
     {
-        return Err(LocateError::DegenerateSurvey("a coordinate is not a finite number"));
+        return Err(LocateError::DegenerateSurvey(
+            "a coordinate is not a finite number",
+        ));
     }
     if (wl.1 - wr.1).abs() < 1.0 {
-        return Err(LocateError::DegenerateSurvey("W_L and W_R must be apart across the carriage"));
+        return Err(LocateError::DegenerateSurvey(
+            "W_L and W_R must be apart across the carriage",
+        ));
     }
     if (w1.0 - w2.0).abs() < 1.0 {
-        return Err(LocateError::DegenerateSurvey("W_1 and W_2 must be apart along the carriage"));
+        return Err(LocateError::DegenerateSurvey(
+            "W_1 and W_2 must be apart along the carriage",
+        ));
     }
     let mut loc = Location::empty("total-station");
     let e = 0.5 * (wl.1 + wr.1) - s.reference_line_offset_mm;

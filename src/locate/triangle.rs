@@ -22,10 +22,14 @@ pub fn intersect(
         why,
     };
     if d > r_left + r_right {
-        return Err(fail("L_L + L_R is shorter than the distance between the lasers"));
+        return Err(fail(
+            "L_L + L_R is shorter than the distance between the lasers",
+        ));
     }
     if d < (r_left - r_right).abs() {
-        return Err(fail("|L_L - L_R| is longer than the distance between the lasers"));
+        return Err(fail(
+            "|L_L - L_R| is longer than the distance between the lasers",
+        ));
     }
     // Distance from `left` along the baseline to the chord, and half the chord.
     let a = (r_left * r_left - r_right * r_right + d * d) / (2.0 * d);
@@ -53,6 +57,9 @@ mod tests {
     fn circles_too_far_apart_are_an_error_with_the_numbers() {
         let e = intersect(Vector2::new(0.0, 0.0), 1.0, Vector2::new(5.0, 0.0), 1.0).unwrap_err();
         let msg = e.to_string();
-        assert!(msg.contains("L_L = 1.0") && msg.contains("|O_L O_R| = 5.0"), "{msg}");
+        assert!(
+            msg.contains("L_L = 1.0") && msg.contains("|O_L O_R| = 5.0"),
+            "{msg}"
+        );
     }
 }

@@ -161,7 +161,11 @@ impl Boom {
     /// per joint kind: `tolerance_rad` for revolute, `tolerance_mm` for prismatic).
     pub fn within_ranges(&self, q: &JointVector, tolerance_rad: f64, tolerance_mm: f64) -> bool {
         self.joints.iter().zip(q).all(|(j, &v)| {
-            let tol = if j.kind.is_revolute() { tolerance_rad } else { tolerance_mm };
+            let tol = if j.kind.is_revolute() {
+                tolerance_rad
+            } else {
+                tolerance_mm
+            };
             v >= j.min - tol && v <= j.max + tol
         })
     }
@@ -214,7 +218,9 @@ pub enum RigError {
         max: f64,
     },
     /// A reference position lies outside its range.
-    #[error("{side} boom, joint {joint}: reference {reference} lies outside its range ({min}, {max})")]
+    #[error(
+        "{side} boom, joint {joint}: reference {reference} lies outside its range ({min}, {max})"
+    )]
     ReferenceOutOfRange {
         /// The boom.
         side: Side,
@@ -259,13 +265,20 @@ fn finite(side: Side, field: &str, value: f64) -> Result<f64, RigError> {
     if value.is_finite() {
         Ok(value)
     } else {
-        Err(RigError::NotFinite { side, field: field.to_string(), value })
+        Err(RigError::NotFinite {
+            side,
+            field: field.to_string(),
+            value,
+        })
     }
 }
 
 fn boom_from_file(side: Side, file: &BoomFile) -> Result<Boom, RigError> {
     if file.joints.len() != JOINTS {
-        return Err(RigError::JointCount { side, count: file.joints.len() });
+        return Err(RigError::JointCount {
+            side,
+            count: file.joints.len(),
+        });
     }
     let (bx, by, bz) = file.base_offset_mm;
     let base = Vector3::new(
@@ -282,20 +295,34 @@ fn boom_from_file(side: Side, file: &BoomFile) -> Result<Boom, RigError> {
     for j in &file.joints {
         joints.push(joint_from_file(side, j)?);
     }
-    let joints: [Joint; JOINTS] = joints
-        .try_into()
-        .map_err(|v: Vec<Joint>| RigError::JointCount { side, count: v.len() })?;
-    Ok(Boom { side, base_in_carriage: base, laser_target: target, joints })
+    let joints: [Joint; JOINTS] =
+        joints
+            .try_into()
+            .map_err(|v: Vec<Joint>| RigError::JointCount {
+                side,
+                count: v.len(),
+            })?;
+    Ok(Boom {
+        side,
+        base_in_carriage: base,
+        laser_target: target,
+        joints,
+    })
 }
 
 fn joint_from_file(side: Side, j: &JointFile) -> Result<Joint, RigError> {
     let field = |f: &str| format!("joint {} {}", j.name, f);
     let (kind, revolute) = match j.kind {
-        JointKindFile::Revolute { d_mm } => {
-            (JointKind::Revolute { d: finite(side, &field("d_mm"), d_mm)? }, true)
-        }
+        JointKindFile::Revolute { d_mm } => (
+            JointKind::Revolute {
+                d: finite(side, &field("d_mm"), d_mm)?,
+            },
+            true,
+        ),
         JointKindFile::Prismatic { theta_deg } => (
-            JointKind::Prismatic { theta: rad(finite(side, &field("theta_deg"), theta_deg)?) },
+            JointKind::Prismatic {
+                theta: rad(finite(side, &field("theta_deg"), theta_deg)?),
+            },
             false,
         ),
     };
@@ -308,7 +335,12 @@ fn joint_from_file(side: Side, j: &JointFile) -> Result<Joint, RigError> {
     finite(side, &field("alpha_prev_deg"), j.alpha_prev_deg)?;
     finite(side, &field("a_prev_mm"), j.a_prev_mm)?;
     if min >= max {
-        return Err(RigError::EmptyRange { side, joint: j.name.clone(), min, max });
+        return Err(RigError::EmptyRange {
+            side,
+            joint: j.name.clone(),
+            min,
+            max,
+        });
     }
     if j.reference < min || j.reference > max {
         return Err(RigError::ReferenceOutOfRange {

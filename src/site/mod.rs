@@ -93,7 +93,12 @@ pub fn from_ron(text: &str, source_name: &str) -> Result<Site, SiteLoadError> {
         )));
     }
     raw.profile.validate().map_err(invalid)?;
-    Ok(Site { name: raw.name, laser_left: l, laser_right: r, profile: raw.profile })
+    Ok(Site {
+        name: raw.name,
+        laser_left: l,
+        laser_right: r,
+        profile: raw.profile,
+    })
 }
 
 /// The paper's site (Sec. 3; profile shape assumed, see the file).

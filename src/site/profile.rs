@@ -34,15 +34,25 @@ impl Profile {
     /// Checks the dimensions; the message says what is wrong.
     pub fn validate(&self) -> Result<(), String> {
         match *self {
-            Profile::Rect { width_mm, height_mm } => {
-                if !(width_mm.is_finite() && height_mm.is_finite() && width_mm > 0.0 && height_mm > 0.0)
+            Profile::Rect {
+                width_mm,
+                height_mm,
+            } => {
+                if !(width_mm.is_finite()
+                    && height_mm.is_finite()
+                    && width_mm > 0.0
+                    && height_mm > 0.0)
                 {
                     return Err(format!(
                         "rectangular profile needs positive width and height, got {width_mm} x {height_mm}"
                     ));
                 }
             }
-            Profile::Arch { width_mm, height_mm, wall_mm } => {
+            Profile::Arch {
+                width_mm,
+                height_mm,
+                wall_mm,
+            } => {
                 if !(width_mm.is_finite() && height_mm.is_finite() && wall_mm.is_finite()) {
                     return Err("arch profile dimensions must be finite".into());
                 }
@@ -80,8 +90,15 @@ impl Profile {
     /// Area of the cross-section, mm².
     pub fn area(&self) -> f64 {
         match *self {
-            Profile::Rect { width_mm, height_mm } => width_mm * height_mm,
-            Profile::Arch { width_mm, height_mm, wall_mm } => {
+            Profile::Rect {
+                width_mm,
+                height_mm,
+            } => width_mm * height_mm,
+            Profile::Arch {
+                width_mm,
+                height_mm,
+                wall_mm,
+            } => {
                 let (r, _) = arch_circle(width_mm, height_mm - wall_mm);
                 let half_angle = (width_mm / 2.0 / r).asin();
                 let segment = r * r * (half_angle - half_angle.sin() * half_angle.cos());
@@ -98,7 +115,11 @@ impl Profile {
         }
         Some(match *self {
             Profile::Rect { height_mm, .. } => height_mm,
-            Profile::Arch { width_mm, height_mm, wall_mm } => {
+            Profile::Arch {
+                width_mm,
+                height_mm,
+                wall_mm,
+            } => {
                 let (r, yc) = arch_circle(width_mm, height_mm - wall_mm);
                 wall_mm + yc + (r * r - x * x).max(0.0).sqrt()
             }
@@ -121,14 +142,19 @@ impl Profile {
                 Vector2::new(half, height_mm),
                 Vector2::new(-half, height_mm),
             ],
-            Profile::Arch { width_mm, height_mm, wall_mm } => {
+            Profile::Arch {
+                width_mm,
+                height_mm,
+                wall_mm,
+            } => {
                 let (r, yc) = arch_circle(width_mm, height_mm - wall_mm);
                 let half_angle = (half / r).asin();
                 let n = arch_segments.max(2);
                 let mut pts = vec![Vector2::new(-half, 0.0), Vector2::new(half, 0.0)];
                 for k in 0..=n {
                     // From the +X spring line over the crown to the −X spring line.
-                    let a = std::f64::consts::FRAC_PI_2 - half_angle + 2.0 * half_angle * k as f64 / n as f64;
+                    let a = std::f64::consts::FRAC_PI_2 - half_angle
+                        + 2.0 * half_angle * k as f64 / n as f64;
                     pts.push(Vector2::new(r * a.cos(), wall_mm + yc + r * a.sin()));
                 }
                 pts
@@ -148,7 +174,11 @@ fn arch_circle(width: f64, rise: f64) -> (f64, f64) {
 mod tests {
     use super::*;
 
-    const PAPER: Profile = Profile::Arch { width_mm: 4800.0, height_mm: 3600.0, wall_mm: 1200.0 };
+    const PAPER: Profile = Profile::Arch {
+        width_mm: 4800.0,
+        height_mm: 3600.0,
+        wall_mm: 1200.0,
+    };
 
     #[test]
     fn semicircular_arch_has_crown_at_full_height_and_spring_at_wall() {

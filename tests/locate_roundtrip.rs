@@ -1,0 +1,79 @@
+//! Pose → aim → locate round trips: ideal readings made by aiming from a known carriage
+//! pose must give that pose back, exactly, by the dual and fused methods, at any muck height
+//! (including scenes where the paper's lower-root rule fails).
+
+mod common;
+
+use common::{Scene, carriage_in_face, ideal_readings};
+use jumbo::locate::{FusedOptions, Inputs, Location, Method, RootRule, locate};
+use jumbo::rig::paper_rig;
+use jumbo::site::paper_site;
+use proptest::prelude::*;
+
+fn check(
+    loc: &Location,
+    truth: &jumbo::kinematics::Pose,
+    s: &Scene,
+    h: f64,
+) -> Result<(), TestCaseError> {
+    let pose = loc.carriage_in_face.expect("pose");
+    let dt = (pose.translation.vector - truth.translation.vector).norm();
+    let dr = jumbo::locate::attitude::angle_between(&pose.rotation, &truth.rotation).to_degrees();
+    prop_assert!(dt < 1e-6, "{}: translation off by {dt} mm", loc.method);
+    prop_assert!(dr < 1e-6, "{}: rotation off by {dr} deg", loc.method);
+    prop_assert!((loc.e.unwrap() - s.offset_mm).abs() < 1e-6);
+    prop_assert!((loc.h.unwrap() - (truth.translation.vector.y - h)).abs() < 1e-6);
+    prop_assert!(
+        (loc.left_ahead.unwrap() - s.left_ahead_mm).abs() < 1e-6,
+        "{}: left_ahead {} vs {}",
+        loc.method,
+        loc.left_ahead.unwrap(),
+        s.left_ahead_mm
+    );
+    Ok(())
+}
+
+fn scene() -> impl Strategy<Value = Scene> {
+    (
+        0.0..800.0f64,
+        -300.0..300.0f64,
+        4800.0..5500.0f64,
+        -5.0..5.0f64,
+        -5.0..5.0f64,
+        -5.0..5.0f64,
+        -200.0..200.0f64,
+    )
+        .prop_map(
+            |(muck_mm, offset_mm, distance_mm, roll_deg, pitch_deg, yaw_deg, left_ahead_mm)| {
+                Scene {
+                    muck_mm,
+                    offset_mm,
+                    distance_mm,
+                    roll_deg,
+                    pitch_deg,
+                    yaw_deg,
+                    left_ahead_mm,
+                }
+            },
+        )
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 200, .. ProptestConfig::default() })]
+
+    #[test]
+    fn dual_and_fused_recover_the_true_pose(s in scene()) {
+        let rig = paper_rig();
+        let site = paper_site();
+        let readings = ideal_readings(&rig, &site, &s);
+        // A scene the booms cannot align in (too far from the face, say) is no test of locate.
+        prop_assume!(readings.is_ok(), "unalignable scene: {:?}", readings.err());
+        let (left, right) = readings.map_err(TestCaseError::fail)?;
+        let inputs = Inputs { rig: &rig, site: &site, left: Some(left), right: Some(right), survey: None };
+        let truth = carriage_in_face(&rig, &s);
+        for m in [Method::Dual(RootRule::Agreement), Method::Fused(FusedOptions::default())] {
+            let loc = locate(&inputs, &m).map_err(|e| TestCaseError::fail(e.to_string()))?;
+            check(&loc, &truth, &s, rig.carriage_height)?;
+        }
+    }
+}
