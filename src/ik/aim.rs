@@ -97,9 +97,9 @@ pub fn aim(
 }
 
 fn aim_error(boom: &Boom, q: &JointVector, error: &TaskError, opts: &IkOptions) -> AimError {
-    let bounds = super::solver::Bounds::new(boom, opts);
+    let bounds = super::bounds::Bounds::new(boom, opts.margin_rad, opts.margin_mm);
     let limited: Vec<&str> = (0..q.len())
-        .filter(|&i| (q[i] - bounds.lo[i]).abs() < 1e-9 || (q[i] - bounds.hi[i]).abs() < 1e-9)
+        .filter(|&i| bounds.at_bound(q, i))
         .map(|i| boom.joints[i].name.as_str())
         .collect();
     AimError {

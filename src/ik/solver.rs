@@ -1,25 +1,27 @@
-//! The IK solver: a box-constrained, redundancy-resolving Gauss-Newton (SQP) iteration,
-//! run from several deterministic seeds.
+//! The IK solver: reach the task from deterministic seeds by box-constrained
+//! Levenberg-Marquardt, then resolve the redundant freedom by a null-space descent toward
+//! the preferred configuration.
 //!
-//! **Criterion for the redundant freedom.** Among the joint vectors that meet the task,
-//! the solver converges to the one closest to a preferred configuration `q_pref` in the
-//! range-normalised metric `Σ ((q_i − q_pref,i) / span_i)²`, subject to the ranges (shrunk by
-//! the margin). `q_pref` is the warm start when one is given (stay close to the previous
-//! configuration), otherwise the rig's reference position. Each step solves the linearised
-//! problem `min ‖S⁻¹(q + Δ − q_pref)‖² s.t. J Δ = −r` exactly (damped minimum-norm step plus
-//! null-space projection), so its fixed points are the first-order optima of that criterion.
+//! **Criterion for the redundant freedom.** Among the joint vectors that meet the task inside
+//! the (margin-shrunk) ranges, jumbo returns the one nearest the preferred configuration
+//! `q_pref` in the range-normalised metric `Σ ((q_i − q_pref,i) / span_i)²`, locally: the
+//! refinement iterates the linearised problem `min ‖S⁻¹(q + Δ − q_pref)‖² s.t. J Δ = −r`
+//! (minimum-norm task step plus null-space projection of the pull), whose fixed points are
+//! that criterion's first-order optima. `q_pref` is the warm start when one is given (stay
+//! close to the previous configuration) and the rig's reference position (Fig. 10) otherwise.
 //!
-//! **Hard limits are inside the step.** A joint whose step would leave its (margin-shrunk)
-//! range is pinned at the bound and the step is re-solved over the remaining joints (an
-//! active-set step), rather than clamped afterwards.
+//! **Limits are hard.** Every step is box-constrained (see [`super::step`]).
 //!
 //! **Seeds.** The warm start (if any), the preferred configuration, the middle of the ranges,
-//! then a fixed low-discrepancy (Halton) set over the joint box. The first seed that
-//! converges wins, so the answer is deterministic.
+//! then a fixed Halton set over the joint box. The first seed that reaches the task wins, so
+//! the answer is deterministic.
 
-use nalgebra::{SMatrix, SVector};
+use nalgebra::SVector;
 
-use super::task::{ROWS, Task, TaskError};
+use super::bounds::Bounds;
+use super::step::{Box, Jacobian, constrained_step};
+use super::task::{AXIS_WEIGHT_MM, ROWS, Task, TaskError};
+use crate::kinematics::fk::Chain;
 use crate::rig::{Boom, JOINTS, JointVector};
 
 /// Settings for a solve.
@@ -29,12 +31,15 @@ pub struct IkOptions {
     pub margin_rad: f64,
     /// Margin kept from every prismatic limit, mm.
     pub margin_mm: f64,
-    /// Accept when the position error is below this, mm.
+    /// Accept when the position error is at most this, mm.
     pub tol_position_mm: f64,
-    /// Accept when the axis error is below this, radians.
+    /// Accept when the axis error is at most this, radians.
     pub tol_angle_rad: f64,
-    /// Iterations per seed.
+    /// Levenberg-Marquardt iterations per seed.
     pub max_iterations: usize,
+    /// Null-space refinement iterations after the task is reached (0: return the first
+    /// configuration that meets the task).
+    pub refine_iterations: usize,
     /// Halton seeds tried after the warm start, preference and mid-range.
     pub extra_seeds: usize,
 }
@@ -44,10 +49,11 @@ impl Default for IkOptions {
         IkOptions {
             margin_rad: 0.0,
             margin_mm: 0.0,
-            tol_position_mm: 1e-6,
-            tol_angle_rad: 1e-9,
-            max_iterations: 60,
-            extra_seeds: 24,
+            tol_position_mm: 1e-4,
+            tol_angle_rad: 1e-8,
+            max_iterations: 40,
+            refine_iterations: 12,
+            extra_seeds: 32,
         }
     }
 }
@@ -62,7 +68,7 @@ pub struct IkOutcome {
     pub error: TaskError,
     /// Whether the error is within tolerance.
     pub solved: bool,
-    /// Total Gauss-Newton iterations over all seeds tried.
+    /// Iterations over all seeds and the refinement.
     pub iterations: usize,
     /// Seeds tried.
     pub seeds_tried: usize,
@@ -71,243 +77,188 @@ pub struct IkOutcome {
 /// Solves `task` for `boom`. `warm` is a previous or nearby solution: it is tried first and
 /// becomes the preferred configuration.
 pub fn solve(boom: &Boom, task: &Task, warm: Option<&JointVector>, opts: &IkOptions) -> IkOutcome {
-    let bounds = Bounds::new(boom, opts);
-    let pref = bounds.clamp(&warm.copied().unwrap_or_else(|| boom.reference()));
-    let mut best: Option<IkOutcome> = None;
-    let mut iterations = 0;
-    let mut tried = 0;
-    let fixed_seeds = [warm.copied(), Some(pref), Some(boom.mid_range())];
-    let halton = (0..opts.extra_seeds).map(|k| Some(bounds.halton(k + 1)));
-    for seed in fixed_seeds.into_iter().chain(halton).flatten() {
-        tried += 1;
-        let attempt = run(boom, task, &bounds.clamp(&seed), &pref, &bounds, opts);
-        iterations += attempt.iterations;
-        let better = best
-            .as_ref()
-            .is_none_or(|b| score(&attempt.error) < score(&b.error));
-        if attempt.solved || better {
-            best = Some(attempt);
-        }
-        if best.as_ref().is_some_and(|b| b.solved) {
-            break;
-        }
-    }
-    // At least the preference seed always runs, so `best` is set.
-    let mut out = best.unwrap_or_else(|| run(boom, task, &pref, &pref, &bounds, opts));
-    out.iterations = iterations;
-    out.seeds_tried = tried;
-    out
+    let bounds = Bounds::new(boom, opts.margin_rad, opts.margin_mm);
+    solve_within(boom, task, warm, opts, &bounds)
 }
 
-fn meets(e: &TaskError, opts: &IkOptions) -> bool {
+/// [`solve`] inside explicit `bounds` (the diagnosis relaxes them to find the blocking joint).
+pub fn solve_within(
+    boom: &Boom,
+    task: &Task,
+    warm: Option<&JointVector>,
+    opts: &IkOptions,
+    bounds: &Bounds,
+) -> IkOutcome {
+    let bounds = bounds.clone();
+    let pref = bounds.clamp(&warm.copied().unwrap_or_else(|| boom.reference()));
+    let seeds = [
+        warm.map(|w| bounds.clamp(w)),
+        Some(pref),
+        Some(bounds.clamp(&boom.mid_range())),
+    ];
+    let halton = (1..=opts.extra_seeds).map(|k| Some(bounds.halton(k)));
+    let mut solver = Solver {
+        boom,
+        task,
+        bounds: &bounds,
+        opts,
+        iterations: 0,
+    };
+    let mut best: Option<(JointVector, TaskError)> = None;
+    let mut tried = 0;
+    for seed in seeds.into_iter().chain(halton).flatten() {
+        tried += 1;
+        let (q, err) = solver.reach(&seed);
+        if meets(&err, opts) {
+            let (q, err) = solver.refine(q, err, &pref);
+            return IkOutcome {
+                joints: q,
+                error: err,
+                solved: true,
+                iterations: solver.iterations,
+                seeds_tried: tried,
+            };
+        }
+        if best.as_ref().is_none_or(|(_, b)| score(&err) < score(b)) {
+            best = Some((q, err));
+        }
+    }
+    let (q, err) = best.unwrap_or_else(|| (pref, task.error(&boom.chain(&pref))));
+    IkOutcome {
+        joints: q,
+        error: err,
+        solved: false,
+        iterations: solver.iterations,
+        seeds_tried: tried,
+    }
+}
+
+/// Whether `e` is within the tolerances.
+pub fn meets(e: &TaskError, opts: &IkOptions) -> bool {
     e.position_mm <= opts.tol_position_mm && e.angle_rad <= opts.tol_angle_rad
 }
 
 fn score(e: &TaskError) -> f64 {
-    e.position_mm + super::task::AXIS_WEIGHT_MM * e.angle_rad
+    e.position_mm + AXIS_WEIGHT_MM * e.angle_rad
 }
 
-/// The ranges shrunk by the margins.
-#[derive(Debug, Clone)]
-pub(crate) struct Bounds {
-    pub lo: JointVector,
-    pub hi: JointVector,
+struct Solver<'a> {
+    boom: &'a Boom,
+    task: &'a Task,
+    bounds: &'a Bounds,
+    opts: &'a IkOptions,
+    iterations: usize,
 }
 
-impl Bounds {
-    pub(crate) fn new(boom: &Boom, opts: &IkOptions) -> Bounds {
-        let mut lo = [0.0; JOINTS];
-        let mut hi = [0.0; JOINTS];
-        for (i, j) in boom.joints.iter().enumerate() {
-            let m = if j.kind.is_revolute() {
-                opts.margin_rad
-            } else {
-                opts.margin_mm
-            };
-            let m = m.clamp(0.0, 0.49 * j.span());
-            lo[i] = j.min + m;
-            hi[i] = j.max - m;
-        }
-        Bounds { lo, hi }
-    }
-
-    pub(crate) fn clamp(&self, q: &JointVector) -> JointVector {
-        std::array::from_fn(|i| q[i].clamp(self.lo[i], self.hi[i]))
-    }
-
-    fn span(&self, i: usize) -> f64 {
-        self.hi[i] - self.lo[i]
-    }
-
-    /// The k-th point of the Halton sequence (bases 2, 3, 5, 7, 11, 13) mapped into the box.
-    fn halton(&self, k: usize) -> JointVector {
-        const BASES: [usize; JOINTS] = [2, 3, 5, 7, 11, 13];
-        std::array::from_fn(|i| self.lo[i] + self.span(i) * radical_inverse(k, BASES[i]))
-    }
+/// One linearisation: residual, scaled Jacobian and the unweighted error.
+struct Lin {
+    r: SVector<f64, ROWS>,
+    jac: Jacobian,
+    err: TaskError,
 }
 
-fn radical_inverse(mut k: usize, base: usize) -> f64 {
-    let mut inv = 1.0 / base as f64;
-    let mut x = 0.0;
-    while k > 0 {
-        x += (k % base) as f64 * inv;
-        k /= base;
-        inv /= base as f64;
-    }
-    x
-}
-
-/// Largest step per iteration, as a fraction of each joint's range.
-const MAX_STEP: f64 = 0.25;
-
-fn run(
-    boom: &Boom,
-    task: &Task,
-    seed: &JointVector,
-    pref: &JointVector,
-    bounds: &Bounds,
-    opts: &IkOptions,
-) -> IkOutcome {
-    let span: [f64; JOINTS] = std::array::from_fn(|i| bounds.span(i).max(1e-12));
-    let mut q = *seed;
-    let mut iterations = 0;
-    let mut chain = boom.chain(&q);
-    let mut error = task.error(&chain);
-    for _ in 0..opts.max_iterations {
-        iterations += 1;
-        let (r, jac) = task.linearise(&chain);
-        let scaled = scale_columns(&jac, &span);
-        let target_step: [f64; JOINTS] = std::array::from_fn(|i| (pref[i] - q[i]) / span[i]);
-        let step = constrained_step(&scaled, &r, &target_step, &q, bounds, &span);
-        let mut largest: f64 = 0.0;
+impl Solver<'_> {
+    fn linearise(&self, chain: &Chain, span: &JointVector) -> Lin {
+        let (r, mut jac) = self.task.linearise(chain);
         for i in 0..JOINTS {
-            largest = largest.max(step[i].abs());
+            let mut c = jac.column_mut(i);
+            c *= span[i];
         }
-        let shrink = if largest > MAX_STEP {
-            MAX_STEP / largest
-        } else {
-            1.0
-        };
-        for i in 0..JOINTS {
-            q[i] = (q[i] + shrink * step[i] * span[i]).clamp(bounds.lo[i], bounds.hi[i]);
-        }
-        chain = boom.chain(&q);
-        error = task.error(&chain);
-        let converged = meets(&error, opts);
-        if (converged && largest < 1e-7) || largest < 1e-13 {
-            break;
+        Lin {
+            r,
+            jac,
+            err: self.task.error(chain),
         }
     }
-    let solved = meets(&error, opts);
-    IkOutcome {
-        joints: q,
-        error,
-        solved,
-        iterations,
-        seeds_tried: 1,
-    }
-}
 
-fn scale_columns(
-    jac: &SMatrix<f64, ROWS, JOINTS>,
-    span: &[f64; JOINTS],
-) -> SMatrix<f64, ROWS, JOINTS> {
-    let mut s = *jac;
-    for i in 0..JOINTS {
-        let mut c = s.column_mut(i);
-        c *= span[i];
-    }
-    s
-}
-
-/// One active-set SQP step in range-normalised variables: returns Δ (normalised) such that
-/// the linearised task is met (least squares, damped) and, in the null space, the step moves
-/// as close to `target_step` as possible, with every joint kept inside `bounds`.
-fn constrained_step(
-    jac: &SMatrix<f64, ROWS, JOINTS>,
-    r: &SVector<f64, ROWS>,
-    target_step: &[f64; JOINTS],
-    q: &JointVector,
-    bounds: &Bounds,
-    span: &[f64; JOINTS],
-) -> [f64; JOINTS] {
-    let mut free = [true; JOINTS];
-    let mut fixed_step = [0.0; JOINTS];
-    for _ in 0..=JOINTS {
-        let step = masked_step(jac, r, target_step, &free, &fixed_step);
-        // Pin every free joint whose step leaves its range, then re-solve the rest.
-        let mut pinned_any = false;
-        for i in 0..JOINTS {
-            if !free[i] {
-                continue;
+    /// Box-constrained Levenberg-Marquardt from `seed` until the task is met or progress
+    /// stops.
+    fn reach(&mut self, seed: &JointVector) -> (JointVector, TaskError) {
+        let span = self.bounds.spans();
+        let mut q = *seed;
+        let mut lin = self.linearise(&self.boom.chain(&q), &span);
+        let mut cost = lin.r.norm_squared();
+        let mut mu = 1e-6 * (1.0 + (lin.jac * lin.jac.transpose()).trace()) / ROWS as f64;
+        for _ in 0..self.opts.max_iterations {
+            if meets(&lin.err, self.opts) {
+                break;
             }
-            let new = q[i] + step[i] * span[i];
-            if new < bounds.lo[i] - 1e-12 || new > bounds.hi[i] + 1e-12 {
-                free[i] = false;
-                let bound = if new < bounds.lo[i] {
-                    bounds.lo[i]
-                } else {
-                    bounds.hi[i]
+            self.iterations += 1;
+            let mut accepted = false;
+            for _ in 0..10 {
+                let b = Box {
+                    q: &q,
+                    lo: &self.bounds.lo,
+                    hi: &self.bounds.hi,
+                    span: &span,
                 };
-                fixed_step[i] = (bound - q[i]) / span[i];
-                pinned_any = true;
+                let step = constrained_step(&lin.jac, &lin.r, mu, None, &b);
+                let trial: JointVector = std::array::from_fn(|i| q[i] + step[i]);
+                let trial_lin = self.linearise(&self.boom.chain(&trial), &span);
+                let trial_cost = trial_lin.r.norm_squared();
+                if trial_cost < cost {
+                    q = trial;
+                    lin = trial_lin;
+                    cost = trial_cost;
+                    mu = (mu * 0.2).max(1e-18);
+                    accepted = true;
+                    break;
+                }
+                mu *= 10.0;
+            }
+            if !accepted {
+                break;
             }
         }
-        if !pinned_any {
-            return step;
+        (q, lin.err)
+    }
+
+    /// Null-space descent toward `pref` while holding the task; returns the input if the
+    /// refinement cannot keep the task within tolerance.
+    fn refine(
+        &mut self,
+        q0: JointVector,
+        err0: TaskError,
+        pref: &JointVector,
+    ) -> (JointVector, TaskError) {
+        let span = self.bounds.spans();
+        let mut q = q0;
+        let mut lin = self.linearise(&self.boom.chain(&q), &span);
+        for _ in 0..self.opts.refine_iterations {
+            self.iterations += 1;
+            let pull: JointVector = std::array::from_fn(|i| (pref[i] - q[i]) / span[i]);
+            let b = Box {
+                q: &q,
+                lo: &self.bounds.lo,
+                hi: &self.bounds.hi,
+                span: &span,
+            };
+            let step = constrained_step(&lin.jac, &lin.r, 0.0, Some(&pull), &b);
+            let largest = (0..JOINTS)
+                .map(|i| (step[i] / span[i]).abs())
+                .fold(0.0, f64::max);
+            let shrink = if largest > MAX_REFINE_STEP {
+                MAX_REFINE_STEP / largest
+            } else {
+                1.0
+            };
+            let trial: JointVector = std::array::from_fn(|i| q[i] + shrink * step[i]);
+            let trial_lin = self.linearise(&self.boom.chain(&trial), &span);
+            q = trial;
+            lin = trial_lin;
+            if largest < 1e-7 && meets(&lin.err, self.opts) {
+                break;
+            }
+        }
+        // Re-converge the task exactly at the refined point.
+        let (q, err) = self.reach(&q);
+        if meets(&err, self.opts) {
+            (q, err)
+        } else {
+            (q0, err0)
         }
     }
-    masked_step(jac, r, target_step, &free, &fixed_step)
 }
 
-fn masked_step(
-    jac: &SMatrix<f64, ROWS, JOINTS>,
-    r: &SVector<f64, ROWS>,
-    target_step: &[f64; JOINTS],
-    free: &[bool; JOINTS],
-    fixed_step: &[f64; JOINTS],
-) -> [f64; JOINTS] {
-    let mut jf = *jac;
-    let mut fixed = SVector::<f64, JOINTS>::zeros();
-    for i in 0..JOINTS {
-        if !free[i] {
-            jf.column_mut(i).fill(0.0);
-            fixed[i] = fixed_step[i];
-        }
-    }
-    // The pinned joints' moves change the residual the free joints must cancel.
-    let rhs = -(r + jac * fixed);
-    let jjt = jf * jf.transpose();
-    // Damping only for numerical safety: any more biases the fixed point, because the
-    // null-space projection below would leak a fraction damping/σ² of the pull into the
-    // task. Near a singularity (Cholesky fails) the damping grows until it factors.
-    let mut chol = None;
-    for relative in [1e-15, 1e-10, 1e-6, 1e-3] {
-        let mut a = jjt;
-        let damping = relative * (1.0 + jjt.trace());
-        for k in 0..ROWS {
-            a[(k, k)] += damping;
-        }
-        chol = a.cholesky();
-        if chol.is_some() {
-            break;
-        }
-    }
-    let Some(chol) = chol else {
-        return [0.0; JOINTS];
-    };
-    let task = jf.transpose() * chol.solve(&rhs);
-    let mut t = SVector::<f64, JOINTS>::zeros();
-    for i in 0..JOINTS {
-        if free[i] {
-            t[i] = target_step[i];
-        }
-    }
-    // Null-space part: t − J⁺ J t, restricted to the free joints.
-    let null = t - jf.transpose() * chol.solve(&(jf * t));
-    let mut out = [0.0; JOINTS];
-    for i in 0..JOINTS {
-        out[i] = if free[i] { task[i] + null[i] } else { fixed[i] };
-    }
-    out
-}
+/// Largest refinement step, as a fraction of each joint's range.
+const MAX_REFINE_STEP: f64 = 0.2;
