@@ -13,6 +13,8 @@ pub mod ik;
 pub mod kinematics;
 pub mod locate;
 pub mod obs;
+pub mod pattern;
+pub mod render;
 pub mod ron_text;
 pub mod rig;
 pub mod site;

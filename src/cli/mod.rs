@@ -9,7 +9,11 @@ mod args;
 mod error;
 mod inputs;
 mod locate;
+mod pattern;
+mod pattern_file;
+mod render;
 mod report;
+mod write;
 
 use clap::{Parser, Subcommand};
 
@@ -25,6 +29,10 @@ struct Cli {
 enum Command {
     /// Locate the carriage in the face frame from the booms' laser alignment (Wu & Gong 2019).
     Locate(locate::LocateArgs),
+    /// Hole patterns: generate a round (Holmberg method) or check a pattern file.
+    Pattern(pattern::PatternArgs),
+    /// Draw a pattern's face as SVG.
+    Render(render::RenderArgs),
 }
 
 /// Parses the command line, runs the subcommand and maps the outcome to an exit code.
@@ -32,6 +40,8 @@ pub fn run() -> std::process::ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Locate(a) => locate::run(&a),
+        Command::Pattern(a) => pattern::run(&a),
+        Command::Render(a) => render::run(&a),
     };
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,

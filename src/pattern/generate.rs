@@ -1,0 +1,318 @@
+//! `jumbo pattern generate`: a parametric tunnel round by the Swedish (Holmberg) method.
+//!
+//! Zones are laid out from the outside in: contour holes along the roof and walls, lifters
+//! across the floor, the cut at the face centreline, then stoping holes in rings parallel
+//! to the contour and in rows below the cut. Every rule comes from [`super::holmberg`];
+//! the few layout choices the method leaves open are the `house` constants of
+//! [`super::layout`], each said to be one. The result is a [`PatternFile`], the same thing
+//! a planner would write, so it goes through the same resolution and checks as a file.
+
+use super::holmberg as rule;
+use super::layout::{Layout, Planned};
+use super::model::{DirectionFile, HoleFile, HoleKind, PatternFile};
+use crate::site::Profile;
+
+/// Which cut opens the round.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum CutKind {
+    /// A parallel (burn) cut of charged holes in square sections around empty relief holes.
+    Burn {
+        /// Diameter of each relief hole, mm.
+        relief_mm: f64,
+        /// How many relief holes.
+        relief_count: usize,
+    },
+    /// A V (wedge) cut: pairs of holes leaning towards each other.
+    V,
+}
+
+/// What the planner asks for.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GenerateParams {
+    /// The tunnel cross-section.
+    pub profile: Profile,
+    /// Bit diameter of all charged holes, mm.
+    pub bit_mm: f64,
+    /// The cut.
+    pub cut: CutKind,
+    /// Design advance, mm.
+    pub round_mm: f64,
+}
+
+/// Why no pattern could be generated.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum GenerateError {
+    /// A parameter is not usable.
+    #[error("{0}")]
+    Parameter(String),
+    /// The relief holes cannot pull the round asked for.
+    #[error(
+        "{count} relief hole(s) of {relief_mm} mm (equivalent {equiv_mm:.0} mm) pull at most {max_round_mm:.0} mm; the round of {round_mm:.0} mm needs more or larger relief holes"
+    )]
+    ReliefTooSmall {
+        /// Relief hole diameter, mm.
+        relief_mm: f64,
+        /// Relief hole count.
+        count: usize,
+        /// Equivalent single empty hole, mm.
+        equiv_mm: f64,
+        /// Largest advance they allow, mm.
+        max_round_mm: f64,
+        /// The advance asked for, mm.
+        round_mm: f64,
+    },
+    /// A V cut cannot advance this far in a face this narrow.
+    #[error(
+        "a V cut advances at most {max_round_mm:.0} mm in a face {width_mm:.0} mm wide; asked {round_mm:.0} mm"
+    )]
+    VCutTooDeep {
+        /// Face width, mm.
+        width_mm: f64,
+        /// Largest advance, mm.
+        max_round_mm: f64,
+        /// The advance asked for, mm.
+        round_mm: f64,
+    },
+}
+
+/// The design numbers behind a generated pattern, for its header and for checking.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Design {
+    /// Drilled depth H = X / 0.95, mm.
+    pub depth_mm: f64,
+    /// Drilling deviation F at that depth, mm.
+    pub deviation_mm: f64,
+    /// Largest contour spacing allowed, 16 d, mm.
+    pub contour_spacing_max_mm: f64,
+    /// Largest contour spacing used, mm.
+    pub contour_spacing_mm: f64,
+    /// Contour burden S / 0.8 for that spacing, mm.
+    pub contour_burden_mm: f64,
+    /// Look-out of contour holes, mm.
+    pub look_out_mm: f64,
+    /// Practical lifter burden, mm.
+    pub lifter_burden_mm: f64,
+    /// Practical stoping burden (upwards/horizontal zone), mm.
+    pub stoping_burden_mm: f64,
+    /// Burdens of the burn-cut sections, innermost first, mm (empty for a V cut).
+    pub cut_section_burdens_mm: Vec<f64>,
+    /// Collar inset of the contour holes inside the profile, mm.
+    pub contour_inset_mm: f64,
+}
+
+impl Design {
+    /// The design basis as lines of text, for a file header.
+    pub fn summary(&self, params: &GenerateParams) -> Vec<String> {
+        let cut = match params.cut {
+            CutKind::Burn {
+                relief_mm,
+                relief_count,
+            } => format!(
+                "burn cut around {relief_count} x {relief_mm} mm relief holes (equivalent {:.0} mm, max depth {:.0} mm); section burdens {}",
+                rule::equivalent_relief_mm(relief_mm, relief_count),
+                rule::max_cut_depth_mm(rule::equivalent_relief_mm(relief_mm, relief_count)),
+                self.cut_section_burdens_mm
+                    .iter()
+                    .map(|b| format!("{b:.0}"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+            CutKind::V => format!(
+                "V cut, {:.0}° wedge, advance at most {:.0} % of the width",
+                rule::V_CUT_APEX_RAD.to_degrees(),
+                rule::V_CUT_ADVANCE_PER_WIDTH * 100.0
+            ),
+        };
+        vec![
+            "Design basis: Holmberg (1982) Swedish tunnel-round method, as in Persson, Holmberg & Lee (1994) ch. 12".into(),
+            format!(
+                "and Lopez Jimeno et al. (1995) ch. 26. Bit {} mm, emulsion cartridges, {:.2} kg ANFO-equivalent per m, rock constant c = {}.",
+                params.bit_mm,
+                rule::charge_kg_per_m(params.bit_mm),
+                rule::ROCK_CONSTANT
+            ),
+            format!(
+                "Round {:.0} mm = 0.95 x drilled depth {:.0} mm; deviation F = {:.0} mm.",
+                params.round_mm, self.depth_mm, self.deviation_mm
+            ),
+            format!("Cut: {cut}."),
+            format!(
+                "Contour: smooth blasting, spacing {:.0} mm (<= 16 d = {:.0}), burden S/0.8 = {:.0} mm, look-out {:.0} mm, collars {:.0} mm inside.",
+                self.contour_spacing_mm,
+                self.contour_spacing_max_mm,
+                self.contour_burden_mm,
+                self.look_out_mm,
+                self.contour_inset_mm
+            ),
+            format!(
+                "Lifters: f = 1.45, S/B = 1, look-down 3°, practical burden {:.0} mm. Stoping: f = 1.45, S/B = 1.25, practical burden {:.0} mm.",
+                self.lifter_burden_mm, self.stoping_burden_mm
+            ),
+        ]
+    }
+}
+
+/// Generates a pattern file and the design numbers behind it.
+pub fn generate(
+    params: &GenerateParams,
+    name: &str,
+) -> Result<(PatternFile, Design), GenerateError> {
+    check_params(params)?;
+    let depth_mm = params.round_mm / rule::ADVANCE_PER_DEPTH;
+    match params.cut {
+        CutKind::Burn {
+            relief_mm,
+            relief_count,
+        } => {
+            let equiv_mm = rule::equivalent_relief_mm(relief_mm, relief_count);
+            let max_depth = rule::max_cut_depth_mm(equiv_mm);
+            if depth_mm > max_depth {
+                return Err(GenerateError::ReliefTooSmall {
+                    relief_mm,
+                    count: relief_count,
+                    equiv_mm,
+                    max_round_mm: max_depth * rule::ADVANCE_PER_DEPTH,
+                    round_mm: params.round_mm,
+                });
+            }
+        }
+        CutKind::V => {
+            let max_round_mm = rule::V_CUT_ADVANCE_PER_WIDTH * params.profile.width();
+            if params.round_mm > max_round_mm {
+                return Err(GenerateError::VCutTooDeep {
+                    width_mm: params.profile.width(),
+                    max_round_mm,
+                    round_mm: params.round_mm,
+                });
+            }
+        }
+    }
+    let mut layout = Layout::new(params.profile, params.bit_mm, depth_mm);
+    layout.contour();
+    layout.lifters();
+    let cut_section_burdens_mm = match params.cut {
+        CutKind::Burn {
+            relief_mm,
+            relief_count,
+        } => layout.burn_cut(relief_mm, relief_count, params.round_mm),
+        CutKind::V => {
+            layout.v_cut();
+            Vec::new()
+        }
+    };
+    layout.stoping_rings();
+    layout.stoping_rows_below_cut();
+    let design = Design {
+        depth_mm,
+        deviation_mm: rule::deviation_mm(depth_mm),
+        contour_spacing_max_mm: rule::contour_spacing_max_mm(params.bit_mm),
+        contour_spacing_mm: layout.contour_spacing_mm,
+        contour_burden_mm: rule::contour_burden_mm(layout.contour_spacing_mm),
+        look_out_mm: rule::look_out_mm(depth_mm),
+        lifter_burden_mm: layout.lifter_burden_mm,
+        stoping_burden_mm: layout.stoping_burden_mm,
+        cut_section_burdens_mm,
+        contour_inset_mm: super::layout::CONTOUR_INSET_MM,
+    };
+    let file = PatternFile {
+        name: name.to_string(),
+        note: format!(
+            "Generated by jumbo pattern generate: Holmberg method, {} mm bits, round {:.0} mm.",
+            params.bit_mm, params.round_mm
+        ),
+        profile: params.profile,
+        round_mm: round_to(params.round_mm, 1.0),
+        holes: number(layout.holes),
+    };
+    Ok((file, design))
+}
+
+fn check_params(p: &GenerateParams) -> Result<(), GenerateError> {
+    let bad = |m: String| Err(GenerateError::Parameter(m));
+    p.profile.validate().map_err(GenerateError::Parameter)?;
+    if !(p.bit_mm.is_finite() && (20.0..=89.0).contains(&p.bit_mm)) {
+        return bad(format!(
+            "bit diameter must be 20-89 mm (face-drilling bits), got {}",
+            p.bit_mm
+        ));
+    }
+    if !(p.round_mm.is_finite() && p.round_mm > 0.0) {
+        return bad(format!(
+            "round must be a positive number of mm, got {}",
+            p.round_mm
+        ));
+    }
+    if let CutKind::Burn {
+        relief_mm,
+        relief_count,
+    } = p.cut
+    {
+        if !(relief_mm.is_finite() && relief_mm > p.bit_mm) {
+            return bad(format!(
+                "relief holes ({relief_mm} mm) must be larger than the bit ({} mm)",
+                p.bit_mm
+            ));
+        }
+        if !(1..=6).contains(&relief_count) {
+            return bad(format!("relief hole count must be 1-6, got {relief_count}"));
+        }
+    }
+    Ok(())
+}
+
+/// Ids by kind: R relief, C cut, S stoping, K contour, L lifter, numbered in layout order.
+fn number(planned: Vec<Planned>) -> Vec<HoleFile> {
+    let mut counts = [0usize; 5];
+    planned
+        .into_iter()
+        .map(|p| {
+            let (slot, prefix) = match p.kind {
+                HoleKind::Relief => (0, "R"),
+                HoleKind::Cut => (1, "C"),
+                HoleKind::Stoping => (2, "S"),
+                HoleKind::Contour => (3, "K"),
+                HoleKind::Lifter => (4, "L"),
+            };
+            counts[slot] += 1;
+            HoleFile {
+                id: format!("{prefix}{}", counts[slot]),
+                kind: p.kind,
+                collar_mm: (round_to(p.collar_mm.x, 0.1), round_to(p.collar_mm.y, 0.1)),
+                direction: p.direction.map(round_direction),
+                length_mm: round_to(p.length_mm, 1.0),
+                bit_mm: p.bit_mm,
+                charged: p.kind != HoleKind::Relief,
+            }
+        })
+        .collect()
+}
+
+fn round_to(v: f64, step: f64) -> f64 {
+    let r = (v / step).round() * step;
+    // Keep one decimal clean in the file (no 1234.5000000001).
+    (r * 10.0).round() / 10.0 + 0.0
+}
+
+fn round_direction(d: DirectionFile) -> DirectionFile {
+    match d {
+        DirectionFile::Unit { x, y, z } => {
+            let r = |v: f64| (v * 1e6).round() / 1e6;
+            DirectionFile::Unit {
+                x: r(x),
+                y: r(y),
+                z: r(z),
+            }
+        }
+        DirectionFile::Look {
+            out_mm,
+            out_deg,
+            down_mm,
+            down_deg,
+        } => DirectionFile::Look {
+            out_mm: out_mm.map(|v| round_to(v, 1.0)),
+            out_deg,
+            down_mm: down_mm.map(|v| round_to(v, 1.0)),
+            down_deg,
+        },
+    }
+}

@@ -1,0 +1,396 @@
+//! `jumbo pattern generate` over a sweep of faces and bits: every round validates, and its
+//! contour spacing, look-out, lifters and burdens follow the Holmberg rules, recomputed here
+//! from the printed formulas rather than through the library's own functions.
+
+use assert_cmd::Command;
+use jumbo::pattern::geometry::{distance_to_polyline, inner_chain, nearest_boundary};
+use jumbo::pattern::{
+    CutKind, Design, GenerateError, GenerateParams, HoleKind, Limits, Pattern, check, generate,
+};
+use jumbo::site::Profile;
+
+fn profiles() -> Vec<Profile> {
+    let mut out = Vec::new();
+    for w in [3000.0, 4000.0, 4800.0, 6000.0, 8000.0] {
+        out.push(Profile::Rect {
+            width_mm: w,
+            height_mm: (w * 0.75).max(3000.0),
+        });
+        // A semicircular arch on 1.2 m walls, and a flatter one (rise a third of the width).
+        out.push(Profile::Arch {
+            width_mm: w,
+            height_mm: 1200.0 + w / 2.0,
+            wall_mm: 1200.0,
+        });
+        out.push(Profile::Arch {
+            width_mm: w,
+            height_mm: 2000.0 + w / 3.0,
+            wall_mm: 2000.0,
+        });
+    }
+    out
+}
+
+/// Burn cuts of 1-3 relief holes of 102 or 127 mm and a V cut, at rounds they can pull.
+fn cuts(width_mm: f64) -> Vec<(CutKind, f64)> {
+    vec![
+        (
+            CutKind::Burn {
+                relief_mm: 102.0,
+                relief_count: 1,
+            },
+            2500.0,
+        ),
+        (
+            CutKind::Burn {
+                relief_mm: 102.0,
+                relief_count: 2,
+            },
+            3200.0,
+        ),
+        (
+            CutKind::Burn {
+                relief_mm: 127.0,
+                relief_count: 3,
+            },
+            4000.0,
+        ),
+        (CutKind::V, (0.45 * width_mm - 50.0).min(3000.0)),
+    ]
+}
+
+fn generated(params: &GenerateParams) -> (Pattern, Design) {
+    let (file, design) = generate(params, "sweep").unwrap_or_else(|e| panic!("{params:?}: {e}"));
+    let checked = check(&file, &Limits::default());
+    let problems: Vec<String> = checked.findings.iter().map(|f| f.message.clone()).collect();
+    assert!(problems.is_empty(), "{params:?}: {problems:#?}");
+    (checked.pattern.expect("resolved"), design)
+}
+
+fn of(p: &Pattern, kind: HoleKind) -> Vec<&jumbo::pattern::Hole> {
+    p.holes.iter().filter(|h| h.kind == kind).collect()
+}
+
+#[test]
+fn sweep_of_faces_bits_and_cuts_gives_valid_rounds_with_every_zone() {
+    let mut rounds = 0;
+    for profile in profiles() {
+        for bit_mm in [38.0, 42.0, 45.0, 48.0, 51.0] {
+            for (cut, round_mm) in cuts(profile.width()) {
+                let params = GenerateParams {
+                    profile,
+                    bit_mm,
+                    cut,
+                    round_mm,
+                };
+                let (p, _) = generated(&params);
+                for kind in [HoleKind::Cut, HoleKind::Contour, HoleKind::Lifter] {
+                    assert!(!of(&p, kind).is_empty(), "{params:?}: no {kind:?}");
+                }
+                let relief = of(&p, HoleKind::Relief).len();
+                match cut {
+                    CutKind::Burn { relief_count, .. } => assert_eq!(relief, relief_count),
+                    CutKind::V => assert_eq!(relief, 0),
+                }
+                rounds += 1;
+            }
+        }
+    }
+    assert_eq!(rounds, 15 * 5 * 4);
+}
+
+/// Holmberg's ANFO-equivalent charge for emulsion cartridges 10 mm under the bit.
+fn charge(bit_mm: f64) -> f64 {
+    let d = (bit_mm - 10.0) / 1000.0;
+    1150.0 * std::f64::consts::PI * d * d / 4.0 * 0.89
+}
+
+/// B = 0.9 √(q / (c̄ f S/B)) with c̄ = 0.4 + 0.07/B, solved by bisection (all B < 1.4 m here).
+fn burden_m(bit_mm: f64, f: f64, s_over_b: f64) -> f64 {
+    let (mut lo, mut hi) = (0.1, 1.4);
+    for _ in 0..100 {
+        let b = (lo + hi) / 2.0;
+        let rhs = 0.9 * (charge(bit_mm) / ((0.4 + 0.07 / b) * f * s_over_b)).sqrt();
+        if rhs > b { lo = b } else { hi = b }
+    }
+    lo
+}
+
+#[test]
+fn burdens_follow_holmberg_with_deviation_subtracted() {
+    let profile = Profile::Arch {
+        width_mm: 4800.0,
+        height_mm: 3600.0,
+        wall_mm: 1200.0,
+    };
+    for bit_mm in [38.0, 45.0, 51.0] {
+        let cut = CutKind::Burn {
+            relief_mm: 102.0,
+            relief_count: 2,
+        };
+        let (_, design) = generated(&GenerateParams {
+            profile,
+            bit_mm,
+            cut,
+            round_mm: 2850.0,
+        });
+        let depth_m = 2850.0 / 0.95 / 1000.0;
+        let f_m = 0.01 * depth_m + 0.02;
+        let lifter = burden_m(bit_mm, 1.45, 1.0) - depth_m * 3f64.to_radians().sin() - f_m;
+        let stoping = burden_m(bit_mm, 1.45, 1.25) - f_m;
+        assert!(
+            (design.lifter_burden_mm - lifter * 1000.0).abs() < 0.5,
+            "{bit_mm}: {design:?}"
+        );
+        assert!(
+            (design.stoping_burden_mm - stoping * 1000.0).abs() < 0.5,
+            "{bit_mm}: {design:?}"
+        );
+        assert!((design.depth_mm - 3000.0).abs() < 1e-9);
+        // Cut: B1 = 1.7 φ2 − F, then B = 0.088 √(A_h q / (d c)) on the effective opening
+        // A_h = √2 (B − F + A_prev / 2), never more than 2 A_h.
+        let phi2 = 0.102 * 2f64.sqrt();
+        let b1 = 1.7 * phi2 - f_m;
+        let mut expected = vec![b1];
+        let mut opening = 2f64.sqrt() * (b1 - f_m);
+        for _ in 1..design.cut_section_burdens_mm.len() {
+            let b = (0.088 * (opening * charge(bit_mm) / (bit_mm / 1000.0 * 0.4)).sqrt())
+                .min(2.0 * opening);
+            expected.push(b);
+            opening = 2f64.sqrt() * (b - f_m + opening / 2.0);
+        }
+        assert!(
+            design.cut_section_burdens_mm.len() >= 2,
+            "{bit_mm}: {design:?}"
+        );
+        for (got, want) in design.cut_section_burdens_mm.iter().zip(&expected) {
+            assert!(
+                (got - want * 1000.0).abs() < 0.5,
+                "{bit_mm}: sections {:?} vs {expected:?}",
+                design.cut_section_burdens_mm
+            );
+        }
+    }
+}
+
+#[test]
+fn contour_spacing_is_at_most_16_bits_and_as_wide_as_that_allows() {
+    for w in [3000.0, 4800.0, 8000.0] {
+        for bit_mm in [42.0, 45.0, 51.0] {
+            let profile = Profile::Arch {
+                width_mm: w,
+                height_mm: 1200.0 + w / 2.0,
+                wall_mm: 1200.0,
+            };
+            let cut = CutKind::Burn {
+                relief_mm: 102.0,
+                relief_count: 2,
+            };
+            let (p, design) = generated(&GenerateParams {
+                profile,
+                bit_mm,
+                cut,
+                round_mm: 2800.0,
+            });
+            let contour = of(&p, HoleKind::Contour);
+            let gaps: Vec<f64> = contour
+                .windows(2)
+                .map(|w| (w[1].collar_in_face_mm - w[0].collar_in_face_mm).norm())
+                .collect();
+            let n = gaps.len() as f64;
+            let max = 16.0 * bit_mm;
+            for g in &gaps {
+                // Chords of a uniform spacing along the arc: at most 16 d, and no hole could
+                // be left out (n − 1 intervals would exceed 16 d).
+                assert!(*g <= max + 0.2, "w {w} d {bit_mm}: gap {g} > {max}");
+                assert!(
+                    *g >= max * n / (n + 1.0) - 5.0,
+                    "w {w} d {bit_mm}: gap {g} wastes holes"
+                );
+            }
+            assert!(design.contour_spacing_mm <= max + 1e-9);
+            assert!((design.contour_burden_mm - design.contour_spacing_mm / 0.8).abs() < 1e-9);
+        }
+    }
+}
+
+#[test]
+fn contour_holes_look_out_by_10_cm_plus_3_cm_per_metre_and_stoping_keeps_the_contour_burden() {
+    let profile = Profile::Rect {
+        width_mm: 5000.0,
+        height_mm: 4000.0,
+    };
+    let cut = CutKind::Burn {
+        relief_mm: 102.0,
+        relief_count: 2,
+    };
+    let (p, design) = generated(&GenerateParams {
+        profile,
+        bit_mm: 45.0,
+        cut,
+        round_mm: 3000.0,
+    });
+    for h in of(&p, HoleKind::Contour) {
+        let look_out = 100.0 + 30.0 * h.length_mm / 1000.0;
+        let outside = nearest_boundary(&p.profile, h.bottom_xy_mm()).signed_distance_mm;
+        // Collars are 50 mm inside; a roof-corner hole's bottom leaves diagonally.
+        assert!(
+            outside <= look_out - 50.0 + 1.0 && outside > 0.0,
+            "{}: {outside} vs {look_out}",
+            h.id
+        );
+    }
+    let contour_line = inner_chain(&p.profile, 50.0, 0.0);
+    let distances: Vec<f64> = of(&p, HoleKind::Stoping)
+        .iter()
+        .map(|h| distance_to_polyline(&contour_line, h.collar_in_face_mm))
+        .collect();
+    let nearest = distances.iter().copied().fold(f64::INFINITY, f64::min);
+    assert!(
+        (nearest - design.contour_burden_mm).abs() < 1.0,
+        "buffer ring at {nearest}, burden {}",
+        design.contour_burden_mm
+    );
+}
+
+#[test]
+fn lifter_count_is_int_of_width_plus_look_out_over_burden_plus_two() {
+    for (w, bit_mm) in [(3000.0, 42.0), (4800.0, 45.0), (8000.0, 51.0)] {
+        let profile = Profile::Rect {
+            width_mm: w,
+            height_mm: 4000.0,
+        };
+        let (p, _) = generated(&GenerateParams {
+            profile,
+            bit_mm,
+            cut: CutKind::V,
+            round_mm: 0.45 * w - 100.0,
+        });
+        let depth_m = (0.45 * w - 100.0) / 0.95 / 1000.0;
+        let expected = ((w / 1000.0 + 2.0 * depth_m * 3f64.to_radians().sin())
+            / burden_m(bit_mm, 1.45, 1.0)
+            + 2.0)
+            .floor();
+        let lifters = of(&p, HoleKind::Lifter);
+        assert_eq!(lifters.len() as f64, expected, "w {w} d {bit_mm}");
+        assert!(lifters.iter().all(|h| h.direction_in_face.y < 0.0));
+    }
+}
+
+#[test]
+fn relief_holes_limit_the_round() {
+    let params = GenerateParams {
+        profile: Profile::Arch {
+            width_mm: 4800.0,
+            height_mm: 3600.0,
+            wall_mm: 1200.0,
+        },
+        bit_mm: 45.0,
+        cut: CutKind::Burn {
+            relief_mm: 76.0,
+            relief_count: 1,
+        },
+        round_mm: 3000.0,
+    };
+    // H = 0.15 + 34.1·0.076 − 39.4·0.076² = 2.514 m, so at most 0.95 H = 2.388 m.
+    match generate(&params, "x") {
+        Err(GenerateError::ReliefTooSmall { max_round_mm, .. }) => {
+            assert!((max_round_mm - 2388.5).abs() < 1.0)
+        }
+        other => panic!("expected ReliefTooSmall, got {other:?}"),
+    }
+}
+
+fn jumbo() -> Command {
+    Command::cargo_bin("jumbo").expect("binary built")
+}
+
+#[test]
+fn generate_command_writes_a_pattern_that_checks_and_leaves_no_temporary_file() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let out = jumbo()
+        .current_dir(dir.path())
+        .args([
+            "pattern",
+            "generate",
+            "--profile",
+            "rect:4000x3500",
+            "--bit-dia",
+            "45",
+            "--cut",
+            "v",
+            "--round",
+            "1700",
+            "-o",
+            "v.ron",
+        ])
+        .output()
+        .expect("runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let names: Vec<String> = std::fs::read_dir(dir.path())
+        .expect("dir")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(names, ["v.ron"]);
+    let text = std::fs::read_to_string(dir.path().join("v.ron")).expect("read");
+    assert!(text.starts_with(
+        "// rect 4000x3500, V cut, 45 mm bits, round 1700 mm\n// Design basis: Holmberg"
+    ));
+    let check = jumbo()
+        .current_dir(dir.path())
+        .args(["pattern", "check", "v.ron"])
+        .output()
+        .expect("runs");
+    assert!(
+        check.status.success(),
+        "{}",
+        String::from_utf8_lossy(&check.stdout)
+    );
+}
+
+#[test]
+fn generate_command_rejects_bad_profiles_and_impossible_rounds_with_exit_2() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let run = |args: &[&str]| {
+        let out = jumbo()
+            .current_dir(dir.path())
+            .args(["pattern", "generate", "-o", "x.ron"])
+            .args(args)
+            .output()
+            .expect("runs");
+        (
+            out.status.code(),
+            String::from_utf8_lossy(&out.stderr).into_owned(),
+        )
+    };
+    let (code, err) = run(&["--profile", "oval:4000x3000", "--round", "2000"]);
+    assert_eq!(code, Some(2));
+    assert!(
+        err.contains("expected arch:WIDTHxHEIGHT:WALL or rect:WIDTHxHEIGHT"),
+        "{err}"
+    );
+    let (code, err) = run(&["--profile", "arch:4000x4000:1000", "--round", "2000"]);
+    assert_eq!(code, Some(2));
+    assert!(
+        err.contains("arch rise 3000 exceeds half the width 2000"),
+        "{err}"
+    );
+    let (code, err) = run(&[
+        "--profile",
+        "arch:4800x3600:1200",
+        "--cut",
+        "v",
+        "--round",
+        "2500",
+    ]);
+    assert_eq!(code, Some(2));
+    assert!(
+        err.contains("a V cut advances at most 2160 mm in a face 4800 mm wide; asked 2500 mm"),
+        "{err}"
+    );
+    assert!(!dir.path().join("x.ron").exists());
+}
