@@ -39,3 +39,9 @@ pub fn positive(text: &str) -> Result<f64, String> {
         Err(format!("'{text}' must be positive"))
     }
 }
+
+/// Parses a finite number that is zero or more.
+pub fn non_negative(text: &str) -> Result<f64, String> {
+    let v = finite(text)?;
+    if v >= 0.0 { Ok(v) } else { Err(format!("'{text}' must not be negative")) }
+}

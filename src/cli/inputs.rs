@@ -45,7 +45,8 @@ pub fn read_text(path: &Path) -> Result<String, CliError> {
         .map_err(|e| CliError::input(format!("cannot read {}: {e}", path.display())))
 }
 
-fn load_rig(path: Option<&Path>) -> Result<Rig, CliError> {
+/// The rig at `path`, or the embedded paper rig.
+pub fn load_rig(path: Option<&Path>) -> Result<Rig, CliError> {
     let Some(path) = path else {
         return Ok(jumbo::rig::paper_rig());
     };

@@ -7,6 +7,7 @@
 
 mod args;
 mod error;
+mod ik;
 mod inputs;
 mod locate;
 mod report;
@@ -25,6 +26,8 @@ struct Cli {
 enum Command {
     /// Locate the carriage in the face frame from the booms' laser alignment (Wu & Gong 2019).
     Locate(locate::LocateArgs),
+    /// Joint targets inside the ranges for holes given in a boom's base frame (CSV).
+    Ik(ik::IkArgs),
 }
 
 /// Parses the command line, runs the subcommand and maps the outcome to an exit code.
@@ -32,6 +35,7 @@ pub fn run() -> std::process::ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Locate(a) => locate::run(&a),
+        Command::Ik(a) => ik::run(&a),
     };
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,

@@ -89,6 +89,8 @@ fn round3(v: f64) -> f64 {
 
 /// Explains an unsolved `outcome` of `task`.
 pub fn diagnose(boom: &Boom, task: &Task, outcome: &IkOutcome, opts: &IkOptions) -> Unreachable {
+    // Fewer seeds than a normal solve: the relaxed problems start from the closest point.
+    let opts = &IkOptions { extra_seeds: opts.extra_seeds.min(8), ..opts.clone() };
     let base = Bounds::new(boom, opts.margin_rad, opts.margin_mm);
     let relax = |b: &mut Bounds, i: usize| {
         let d = if boom.joints[i].kind.is_revolute() { RELAX_RAD } else { RELAX_MM };

@@ -160,9 +160,8 @@ struct Lin {
 impl Solver<'_> {
     fn linearise(&self, chain: &Chain, span: &JointVector) -> Lin {
         let (r, mut jac) = self.task.linearise(chain);
-        for i in 0..JOINTS {
-            let mut c = jac.column_mut(i);
-            c *= span[i];
+        for (i, s) in span.iter().enumerate() {
+            jac.column_mut(i).scale_mut(*s);
         }
         Lin {
             r,
@@ -179,6 +178,7 @@ impl Solver<'_> {
         let mut lin = self.linearise(&self.boom.chain(&q), &span);
         let mut cost = lin.r.norm_squared();
         let mut mu = 1e-6 * (1.0 + (lin.jac * lin.jac.transpose()).trace()) / ROWS as f64;
+        let mut stalled = 0;
         for _ in 0..self.opts.max_iterations {
             if meets(&lin.err, self.opts) {
                 break;
@@ -197,6 +197,9 @@ impl Solver<'_> {
                 let trial_lin = self.linearise(&self.boom.chain(&trial), &span);
                 let trial_cost = trial_lin.r.norm_squared();
                 if trial_cost < cost {
+                    // A target out of reach ends in a slow crawl: stop after three
+                    // iterations that each gain less than 0.1 %.
+                    stalled = if trial_cost > 0.999 * cost { stalled + 1 } else { 0 };
                     q = trial;
                     lin = trial_lin;
                     cost = trial_cost;
@@ -206,7 +209,7 @@ impl Solver<'_> {
                 }
                 mu *= 10.0;
             }
-            if !accepted {
+            if !accepted || stalled >= 3 {
                 break;
             }
         }
