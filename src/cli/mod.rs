@@ -7,6 +7,7 @@
 
 mod args;
 mod error;
+mod ik;
 mod inputs;
 mod locate;
 mod pattern;
@@ -29,6 +30,8 @@ struct Cli {
 enum Command {
     /// Locate the carriage in the face frame from the booms' laser alignment (Wu & Gong 2019).
     Locate(locate::LocateArgs),
+    /// Joint targets inside the ranges for holes given in a boom's base frame (CSV).
+    Ik(ik::IkArgs),
     /// Hole patterns: generate a round (Holmberg method) or check a pattern file.
     Pattern(pattern::PatternArgs),
     /// Draw a pattern's face as SVG.
@@ -40,6 +43,7 @@ pub fn run() -> std::process::ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Locate(a) => locate::run(&a),
+        Command::Ik(a) => ik::run(&a),
         Command::Pattern(a) => pattern::run(&a),
         Command::Render(a) => render::run(&a),
     };
