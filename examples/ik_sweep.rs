@@ -18,8 +18,14 @@ fn main() {
             .wrapping_add(1442695040888963407);
         (state >> 11) as f64 / (1u64 << 53) as f64
     };
-    let refine: usize = std::env::var("REFINE").ok().and_then(|v| v.parse().ok()).unwrap_or(12);
-    let opts = IkOptions { refine_iterations: refine, ..IkOptions::default() };
+    let refine: usize = std::env::var("REFINE")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(12);
+    let opts = IkOptions {
+        refine_iterations: refine,
+        ..IkOptions::default()
+    };
     for boom in [&rig.left, &rig.right] {
         let (mut ok, mut iters, mut seeds) = (0, 0, 0);
         let mut times = Vec::with_capacity(n);
@@ -49,7 +55,12 @@ fn main() {
         }
         let dt = t0.elapsed().as_secs_f64();
         times.sort_by(f64::total_cmp);
-        println!("  median {:.1} us, p99 {:.1} us; seeds histogram {:?}", times[n / 2], times[n * 99 / 100], &seed_hist[..12]);
+        println!(
+            "  median {:.1} us, p99 {:.1} us; seeds histogram {:?}",
+            times[n / 2],
+            times[n * 99 / 100],
+            &seed_hist[..12]
+        );
         println!(
             "{} boom: {ok}/{n} solved, mean {:.1} iterations, {:.2} seeds, {:.1} us/solve",
             boom.side,

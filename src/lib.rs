@@ -8,6 +8,8 @@
 //! Inside the core, lengths are millimetres and angles are radians. Degrees appear only in
 //! the file formats and at the command line, and are converted once, at load time.
 #![warn(missing_docs)]
+// Numerical code over fixed-size joint and row arrays reads best with index loops.
+#![allow(clippy::needless_range_loop)]
 
 pub mod ik;
 pub mod kinematics;
@@ -15,7 +17,7 @@ pub mod locate;
 pub mod obs;
 pub mod pattern;
 pub mod render;
-pub mod ron_text;
 pub mod rig;
+pub mod ron_text;
 pub mod site;
 pub mod units;

@@ -8,13 +8,20 @@ use proptest::prelude::*;
 
 fn fk_target(boom: &Boom, q: &JointVector) -> Task {
     let f = boom.feed_in_base(q);
-    Task::hole(f.translation.vector, f.rotation.matrix().column(2).into_owned())
+    Task::hole(
+        f.translation.vector,
+        f.rotation.matrix().column(2).into_owned(),
+    )
 }
 
 fn check_reaches(boom: &Boom, task: &Task, q: &JointVector) -> Result<(), TestCaseError> {
     let chain = boom.chain(q);
     let err = task.error(&chain);
-    prop_assert!(err.position_mm <= 0.01, "position error {} mm", err.position_mm);
+    prop_assert!(
+        err.position_mm <= 0.01,
+        "position error {} mm",
+        err.position_mm
+    );
     prop_assert!(err.angle_rad <= 1e-6, "axis error {} rad", err.angle_rad);
     prop_assert!(boom.within_ranges(q, 0.0, 0.0), "outside the ranges: {q:?}");
     Ok(())
@@ -67,7 +74,11 @@ fn hand_solvable_reference_position_returns_the_reference() {
         assert!(out.solved);
         let reference = boom.reference();
         for i in 0..6 {
-            assert!((out.joints[i] - reference[i]).abs() < 1e-6, "joint {i}: {:?} vs {reference:?}", out.joints);
+            assert!(
+                (out.joints[i] - reference[i]).abs() < 1e-6,
+                "joint {i}: {:?} vs {reference:?}",
+                out.joints
+            );
         }
     }
 }
@@ -76,7 +87,11 @@ fn hand_solvable_reference_position_returns_the_reference() {
 fn margins_are_respected() {
     let rig = paper_rig();
     let boom = &rig.right;
-    let opts = IkOptions { margin_rad: 2f64.to_radians(), margin_mm: 20.0, ..IkOptions::default() };
+    let opts = IkOptions {
+        margin_rad: 2f64.to_radians(),
+        margin_mm: 20.0,
+        ..IkOptions::default()
+    };
     let q = [-0.3, 1.2, 2.5, 2.0, 1.6, 2200.0];
     let out = solve(boom, &fk_target(boom, &q), None, &opts);
     assert!(out.solved);
@@ -90,14 +105,24 @@ fn target_twenty_metres_away_is_blocked_by_the_feed() {
     let task = Task::hole(Vector3::new(20_000.0, 0.0, 476.0), Vector3::x());
     let out = solve(boom, &task, None, &IkOptions::default());
     assert!(!out.solved);
-    assert!(boom.within_ranges(&out.joints, 0.0, 0.0), "closest configuration stays inside the ranges");
+    assert!(
+        boom.within_ranges(&out.joints, 0.0, 0.0),
+        "closest configuration stays inside the ranges"
+    );
     let why = diagnose(boom, &task, &out, &IkOptions::default());
     let b = why.blocking.as_ref().expect("a blocking joint");
     assert_eq!(b.name, "d6");
     // Straight ahead the feed must make up 20000 − 4653 mm beyond its reference extension.
-    assert!((b.needed - (1739.0 + 20_000.0 - 4653.0)).abs() < 1.0, "needed {}", b.needed);
+    assert!(
+        (b.needed - (1739.0 + 20_000.0 - 4653.0)).abs() < 1.0,
+        "needed {}",
+        b.needed
+    );
     let msg = why.to_string();
-    assert!(msg.contains("joint d6 would need") && msg.contains("(1739, 3039) mm"), "{msg}");
+    assert!(
+        msg.contains("joint d6 would need") && msg.contains("(1739, 3039) mm"),
+        "{msg}"
+    );
     assert!(why.error.position_mm > 10_000.0);
 }
 
@@ -111,8 +136,14 @@ fn target_behind_the_boom_is_rejected_with_a_reason() {
     let why = diagnose(boom, &task, &out, &IkOptions::default());
     let msg = why.to_string();
     if let Some(b) = &why.blocking {
-        assert!(b.needed < boom.joints[b.joint].to_user(boom.joints[b.joint].min) || b.needed > boom.joints[b.joint].to_user(boom.joints[b.joint].max));
-        assert!(msg.contains(&format!("joint {} would need", b.name)), "{msg}");
+        assert!(
+            b.needed < boom.joints[b.joint].to_user(boom.joints[b.joint].min)
+                || b.needed > boom.joints[b.joint].to_user(boom.joints[b.joint].max)
+        );
+        assert!(
+            msg.contains(&format!("joint {} would need", b.name)),
+            "{msg}"
+        );
     } else {
         assert!(msg.contains("outside the boom's workspace"), "{msg}");
     }
@@ -126,7 +157,9 @@ fn warm_start_from_a_nearby_solution_converges_faster() {
     let (mut cold, mut warm) = (0, 0);
     let mut state = 99u64;
     let mut next = || {
-        state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         (state >> 11) as f64 / (1u64 << 53) as f64
     };
     for _ in 0..200 {
@@ -135,7 +168,8 @@ fn warm_start_from_a_nearby_solution_converges_faster() {
             j.min + 0.1 * j.span() + 0.8 * j.span() * next()
         });
         // A neighbouring hole: every joint moved by about 1 % of its range.
-        let near: JointVector = std::array::from_fn(|i| q[i] + 0.01 * boom.joints[i].span() * (next() - 0.5));
+        let near: JointVector =
+            std::array::from_fn(|i| q[i] + 0.01 * boom.joints[i].span() * (next() - 0.5));
         let task = fk_target(boom, &near);
         let c = solve(boom, &task, None, &opts);
         let w = solve(boom, &task, Some(&q), &opts);

@@ -73,7 +73,44 @@ proptest! {
         let truth = carriage_in_face(&rig, &s);
         for m in [Method::Dual(RootRule::Agreement), Method::Fused(FusedOptions::default())] {
             let loc = locate(&inputs, &m).map_err(|e| TestCaseError::fail(e.to_string()))?;
+            // On the line through the lasers the two roots meet and the triangle amplifies
+            // the readings' last-digit errors by L / h; there the dual method cannot be
+            // exact in floating point, and its report says so. Fused has no such line.
+            if let Some(d) = &loc.dual && d.amplification > 200.0 {
+                continue;
+            }
             check(&loc, &truth, &s, rig.carriage_height)?;
         }
     }
+}
+
+/// Regression (proptest found it): O_C 0.3 mm from the line through the lasers. The dual
+/// method warns about the degenerate triangle; fused still recovers the pose exactly.
+#[test]
+fn near_the_laser_line_fused_is_exact_and_dual_warns() {
+    let rig = paper_rig();
+    let site = paper_site();
+    let s = Scene {
+        muck_mm: 602.5736071495814,
+        offset_mm: 162.15240683457512,
+        distance_mm: 5255.070479746455,
+        roll_deg: 0.0,
+        pitch_deg: 0.0,
+        yaw_deg: 0.0,
+        left_ahead_mm: 0.0,
+    };
+    let (left, right) = ideal_readings(&rig, &site, &s).unwrap();
+    let inputs = Inputs {
+        rig: &rig,
+        site: &site,
+        left: Some(left),
+        right: Some(right),
+        survey: None,
+    };
+    let truth = carriage_in_face(&rig, &s);
+    let dual = locate(&inputs, &Method::Dual(RootRule::Agreement)).unwrap();
+    let d = dual.dual.unwrap();
+    assert!(d.line_distance < 1.0 && d.amplification > 1000.0, "{d:?}");
+    let fused = locate(&inputs, &Method::Fused(FusedOptions::default())).unwrap();
+    check(&fused, &truth, &s, rig.carriage_height).unwrap();
 }

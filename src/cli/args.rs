@@ -43,5 +43,9 @@ pub fn positive(text: &str) -> Result<f64, String> {
 /// Parses a finite number that is zero or more.
 pub fn non_negative(text: &str) -> Result<f64, String> {
     let v = finite(text)?;
-    if v >= 0.0 { Ok(v) } else { Err(format!("'{text}' must not be negative")) }
+    if v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("'{text}' must not be negative"))
+    }
 }

@@ -55,13 +55,26 @@ struct Target {
 }
 
 fn parse_targets(text: &str, name: &str) -> Result<Vec<Target>, CliError> {
-    let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty());
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty());
     let header: Vec<String> = match lines.next() {
-        Some((_, l)) => l.split(',').map(|h| h.trim().to_ascii_lowercase()).collect(),
-        None => return Err(CliError::input(format!("{name}: empty file; expected the header x,y,z,ux,uy,uz"))),
+        Some((_, l)) => l
+            .split(',')
+            .map(|h| h.trim().to_ascii_lowercase())
+            .collect(),
+        None => {
+            return Err(CliError::input(format!(
+                "{name}: empty file; expected the header x,y,z,ux,uy,uz"
+            )));
+        }
     };
     if header != ["x", "y", "z", "ux", "uy", "uz"] {
-        return Err(CliError::input(format!("{name}:1: expected the header x,y,z,ux,uy,uz, got '{}'", header.join(","))));
+        return Err(CliError::input(format!(
+            "{name}:1: expected the header x,y,z,ux,uy,uz, got '{}'",
+            header.join(",")
+        )));
     }
     let mut out = Vec::new();
     for (i, line) in lines {
@@ -78,7 +91,10 @@ fn parse_targets(text: &str, name: &str) -> Result<Vec<Target>, CliError> {
         if direction.norm() < 1e-9 {
             return Err(at("the direction (ux, uy, uz) is zero".into()));
         }
-        out.push(Target { collar: Vector3::new(v[0], v[1], v[2]), direction: direction.normalize() });
+        out.push(Target {
+            collar: Vector3::new(v[0], v[1], v[2]),
+            direction: direction.normalize(),
+        });
     }
     Ok(out)
 }
@@ -97,9 +113,15 @@ fn solve_all(boom: &Boom, targets: &[Target], opts: &IkOptions) -> Vec<Row> {
             let out = solve(boom, &task, None, opts);
             if out.solved {
                 let q = out.joints;
-                Row { joints: Some(std::array::from_fn(|i| boom.joints[i].to_user(q[i]))), reason: None }
+                Row {
+                    joints: Some(std::array::from_fn(|i| boom.joints[i].to_user(q[i]))),
+                    reason: None,
+                }
             } else {
-                Row { joints: None, reason: Some(diagnose(boom, &task, &out, opts).to_string()) }
+                Row {
+                    joints: None,
+                    reason: Some(diagnose(boom, &task, &out, opts).to_string()),
+                }
             }
         })
         .collect()
@@ -115,29 +137,66 @@ pub fn run(a: &IkArgs) -> Result<(), CliError> {
     let boom = rig.boom(side);
     let name = a.targets.display().to_string();
     let targets = parse_targets(&read_text(&a.targets)?, &name)?;
-    let opts = IkOptions { margin_rad: a.margin_deg.to_radians(), margin_mm: a.margin_mm, ..IkOptions::default() };
+    let opts = IkOptions {
+        margin_rad: a.margin_deg.to_radians(),
+        margin_mm: a.margin_mm,
+        ..IkOptions::default()
+    };
     let start = Instant::now();
     let rows = solve_all(boom, &targets, &opts);
     let seconds = start.elapsed().as_secs_f64();
     let solved = rows.iter().filter(|r| r.joints.is_some()).count();
     if a.json {
-        let results: Vec<_> = rows.iter().map(|r| json!({"joints": r.joints, "reason": r.reason})).collect();
-        println!("{}", json!({"solved": solved, "total": rows.len(), "seconds": seconds, "results": results}));
+        let results: Vec<_> = rows
+            .iter()
+            .map(|r| json!({"joints": r.joints, "reason": r.reason}))
+            .collect();
+        println!(
+            "{}",
+            json!({"solved": solved, "total": rows.len(), "seconds": seconds, "results": results})
+        );
         return Ok(());
     }
-    let names: Vec<String> = boom.joints.iter().map(|j| format!("{} [{}]", j.name, j.user_unit())).collect();
-    println!("jumbo ik: {} boom of rig {}, {} targets from {name}", side, rig.id, rows.len());
-    println!("{:>5}  {:>10} {:>10} {:>10}  {}", "#", "x mm", "y mm", "z mm", names.join("  "));
+    let names: Vec<String> = boom
+        .joints
+        .iter()
+        .map(|j| format!("{} [{}]", j.name, j.user_unit()))
+        .collect();
+    println!(
+        "jumbo ik: {} boom of rig {}, {} targets from {name}",
+        side,
+        rig.id,
+        rows.len()
+    );
+    println!(
+        "{:>5}  {:>10} {:>10} {:>10}  {}",
+        "#",
+        "x mm",
+        "y mm",
+        "z mm",
+        names.join("  ")
+    );
     for (k, (t, r)) in targets.iter().zip(&rows).enumerate() {
-        let pos = format!("{:>10.1} {:>10.1} {:>10.1}", t.collar.x, t.collar.y, t.collar.z);
+        let pos = format!(
+            "{:>10.1} {:>10.1} {:>10.1}",
+            t.collar.x, t.collar.y, t.collar.z
+        );
         match (&r.joints, &r.reason) {
             (Some(q), _) => {
                 let cols: Vec<String> = q.iter().map(|v| format!("{v:>10.3}")).collect();
                 println!("{:>5}  {pos}  {}", k + 1, cols.join("  "));
             }
-            (None, reason) => println!("{:>5}  {pos}  unreachable: {}", k + 1, reason.as_deref().unwrap_or("")),
+            (None, reason) => println!(
+                "{:>5}  {pos}  unreachable: {}",
+                k + 1,
+                reason.as_deref().unwrap_or("")
+            ),
         }
     }
-    println!("solved {solved} of {} in {:.3} ms", rows.len(), seconds * 1e3);
+    println!(
+        "solved {solved} of {} in {:.3} ms",
+        rows.len(),
+        seconds * 1e3
+    );
     Ok(())
 }

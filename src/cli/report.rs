@@ -136,6 +136,13 @@ pub fn location_text(loc: &Location, inputs: &Inputs, reference: Option<&Locatio
             d.other_root.y,
             d.other_disagreement.to_degrees()
         );
+        if d.amplification > jumbo::locate::dual::AMPLIFICATION_WARNING {
+            let _ = writeln!(
+                out,
+                "  warning: O_C lies {:.1} mm from the line through the lasers, where the triangle degenerates; reading errors are amplified about {:.0}x in the dual solution. Prefer --method fused here.",
+                d.line_distance, d.amplification
+            );
+        }
     }
     if let Some(r) = &loc.residual {
         let verdict = if r.consistent {

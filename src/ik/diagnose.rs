@@ -54,7 +54,10 @@ impl std::fmt::Display for Unreachable {
                 "joint {} would need {:.1} {}, outside its range ({}, {}) {}",
                 b.name, b.needed, b.unit, b.min, b.max, b.unit
             )?,
-            None => write!(f, "outside the boom's workspace even with its joint limits relaxed")?,
+            None => write!(
+                f,
+                "outside the boom's workspace even with its joint limits relaxed"
+            )?,
         }
         write!(
             f,
@@ -90,10 +93,17 @@ fn round3(v: f64) -> f64 {
 /// Explains an unsolved `outcome` of `task`.
 pub fn diagnose(boom: &Boom, task: &Task, outcome: &IkOutcome, opts: &IkOptions) -> Unreachable {
     // Fewer seeds than a normal solve: the relaxed problems start from the closest point.
-    let opts = &IkOptions { extra_seeds: opts.extra_seeds.min(8), ..opts.clone() };
+    let opts = &IkOptions {
+        extra_seeds: opts.extra_seeds.min(8),
+        ..opts.clone()
+    };
     let base = Bounds::new(boom, opts.margin_rad, opts.margin_mm);
     let relax = |b: &mut Bounds, i: usize| {
-        let d = if boom.joints[i].kind.is_revolute() { RELAX_RAD } else { RELAX_MM };
+        let d = if boom.joints[i].kind.is_revolute() {
+            RELAX_RAD
+        } else {
+            RELAX_MM
+        };
         b.lo[i] -= d;
         b.hi[i] += d;
     };
@@ -116,8 +126,14 @@ pub fn diagnose(boom: &Boom, task: &Task, outcome: &IkOutcome, opts: &IkOptions)
         if !out.solved {
             return None;
         }
-        let worst = (0..JOINTS).max_by(|&a, &c| excursion(boom, &out.joints, a).total_cmp(&excursion(boom, &out.joints, c)))?;
+        let worst = (0..JOINTS).max_by(|&a, &c| {
+            excursion(boom, &out.joints, a).total_cmp(&excursion(boom, &out.joints, c))
+        })?;
         (excursion(boom, &out.joints, worst) > 0.0).then(|| blocking_of(boom, &out.joints, worst))
     });
-    Unreachable { closest: outcome.joints, error: outcome.error, blocking }
+    Unreachable {
+        closest: outcome.joints,
+        error: outcome.error,
+        blocking,
+    }
 }

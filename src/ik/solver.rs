@@ -199,7 +199,11 @@ impl Solver<'_> {
                 if trial_cost < cost {
                     // A target out of reach ends in a slow crawl: stop after three
                     // iterations that each gain less than 0.1 %.
-                    stalled = if trial_cost > 0.999 * cost { stalled + 1 } else { 0 };
+                    stalled = if trial_cost > 0.999 * cost {
+                        stalled + 1
+                    } else {
+                        0
+                    };
                     q = trial;
                     lin = trial_lin;
                     cost = trial_cost;

@@ -34,7 +34,17 @@ pub struct DualDetails {
     pub other_disagreement: f64,
     /// (U, V) of the root not taken.
     pub other_root: Vector2<f64>,
+    /// Distance of O_C from the line through the two laser points, mm. The two roots meet
+    /// on that line, where the triangle degenerates.
+    pub line_distance: f64,
+    /// How much the triangle amplifies an error in L_L or L_R into O_C's position:
+    /// max(L_L, L_R) / line_distance (≈ 1 for a well-shaped triangle).
+    pub amplification: f64,
 }
+
+/// Below this amplification the dual solution is well conditioned; above it the report
+/// warns and recommends the fused method.
+pub const AMPLIFICATION_WARNING: f64 = 20.0;
 
 /// One root worked through eq. (9)-(11).
 struct RootPose {
@@ -81,6 +91,7 @@ pub fn locate(inputs: &Inputs, rule: RootRule) -> Result<Location, LocateError> 
         RootRule::Agreement => lo.disagreement <= hi.disagreement,
     };
     let (taken, other) = if take_lower { (lo, hi) } else { (hi, lo) };
+    let line_distance = 0.5 * (upper - lower).norm();
 
     let mut loc = Location::empty("dual");
     let (u, v) = (taken.root.x, taken.root.y);
@@ -110,6 +121,8 @@ pub fn locate(inputs: &Inputs, rule: RootRule) -> Result<Location, LocateError> 
         disagreement: taken.disagreement,
         other_disagreement: other.disagreement,
         other_root: other.root,
+        line_distance,
+        amplification: l_left.max(l_right) / line_distance.max(1e-12),
     });
     Ok(loc)
 }
