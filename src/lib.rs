@@ -11,11 +11,13 @@
 // Numerical code over fixed-size joint and row arrays reads best with index loops.
 #![allow(clippy::needless_range_loop)]
 
+pub mod face;
 pub mod ik;
 pub mod kinematics;
 pub mod locate;
 pub mod obs;
 pub mod pattern;
+pub mod reach;
 pub mod render;
 pub mod rig;
 pub mod ron_text;

@@ -12,6 +12,7 @@ mod inputs;
 mod locate;
 mod pattern;
 mod pattern_file;
+mod reach;
 mod render;
 mod report;
 mod write;
@@ -32,6 +33,8 @@ enum Command {
     Locate(locate::LocateArgs),
     /// Joint targets inside the ranges for holes given in a boom's base frame (CSV).
     Ik(ik::IkArgs),
+    /// Map which face points each boom can drill from the located pose (SVG and summary).
+    Reach(reach::ReachArgs),
     /// Hole patterns: generate a round (Holmberg method) or check a pattern file.
     Pattern(pattern::PatternArgs),
     /// Draw a pattern's face as SVG.
@@ -44,6 +47,7 @@ pub fn run() -> std::process::ExitCode {
     let result = match cli.command {
         Command::Locate(a) => locate::run(&a),
         Command::Ik(a) => ik::run(&a),
+        Command::Reach(a) => reach::run(&a),
         Command::Pattern(a) => pattern::run(&a),
         Command::Render(a) => render::run(&a),
     };

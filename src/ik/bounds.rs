@@ -56,7 +56,8 @@ impl Bounds {
     }
 }
 
-fn radical_inverse(mut k: usize, base: usize) -> f64 {
+/// The radical inverse of `k` in `base` (the van der Corput sequence), in [0, 1).
+pub(crate) fn radical_inverse(mut k: usize, base: usize) -> f64 {
     let mut inv = 1.0 / base as f64;
     let mut x = 0.0;
     while k > 0 {
