@@ -87,3 +87,76 @@ pub fn assemble(input: &DepthInput) -> Result<DepthProblem, DepthError> {
         cones: vec![Cone::Nonnegative(2 * n)],
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use nalgebra::{Point3, Vector3};
+
+    use super::*;
+    use crate::plan::depth::HoleInput;
+
+    fn two_holes() -> DepthInput {
+        let hole = |id: &str, z: f64, u: Vector3<f64>| HoleInput {
+            id: id.into(),
+            collar_in_face_mm: Point3::new(0.0, 0.0, z),
+            direction_in_face: u,
+            design_length_mm: 1000.0,
+            overdrill_mm: 0.0,
+            length_bounds_mm: [100.0, 3000.0],
+        };
+        DepthInput {
+            holes: vec![
+                hole("a", 0.0, Vector3::z()),
+                hole("b", -100.0, Vector3::new(0.6, 0.0, 0.8)),
+            ],
+            z_target_mm: 1000.0,
+            neighbours: vec![(1, 0)],
+            deviation_weight: 1.0,
+            smoothness_weight: 3.0,
+        }
+    }
+
+    #[test]
+    fn p_is_the_upper_triangle_of_2dmd() {
+        let p = assemble(&two_holes()).unwrap().p_upper;
+        // P = 2·diag(1, 0.8)·[[1+3, −3], [−3, 1+3]]·diag(1, 0.8)
+        assert_eq!(p.colptr, vec![0, 1, 3]);
+        assert_eq!(p.rowval, vec![0, 0, 1]);
+        let want = [8.0, -2.0 * 3.0 * 0.8, 2.0 * 0.64 * 4.0];
+        for (got, want) in p.nzval.iter().zip(want) {
+            assert!((got - want).abs() < 1e-12, "{:?}", p.nzval);
+        }
+    }
+
+    #[test]
+    fn the_objective_is_zero_at_the_goal_lengths() {
+        let input = two_holes();
+        let problem = assemble(&input).unwrap();
+        let g: Vec<f64> = input
+            .holes
+            .iter()
+            .map(|h| h.goal_length_mm(1000.0))
+            .collect();
+        let p = &problem.p_upper;
+        let mut half_gpg = 0.0;
+        for c in 0..p.cols {
+            for k in p.colptr[c]..p.colptr[c + 1] {
+                let r = p.rowval[k];
+                let twice = if r == c { 0.5 } else { 1.0 };
+                half_gpg += twice * p.nzval[k] * g[r] * g[c];
+            }
+        }
+        let q_g: f64 = problem.q.iter().zip(&g).map(|(q, g)| q * g).sum();
+        let f = half_gpg + q_g + problem.objective_constant;
+        assert!(f.abs() < 1e-6 * problem.objective_constant, "{f}");
+    }
+
+    #[test]
+    fn bounds_become_two_rows_per_hole() {
+        let problem = assemble(&two_holes()).unwrap();
+        assert_eq!(problem.b, vec![3000.0, 3000.0, -100.0, -100.0]);
+        assert_eq!(problem.cones, vec![Cone::Nonnegative(4)]);
+        assert_eq!(problem.variables, vec!["a", "b"]);
+        assert!(problem.check().is_ok());
+    }
+}

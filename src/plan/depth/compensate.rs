@@ -88,8 +88,8 @@ mod tests {
 
     #[test]
     fn a_long_minimum_pushes_past_the_plane() {
-        // Collar already at 800: goal 200 mm, but the rod must go 300 mm. Alone, it misses
-        // by +100 and the others stay on the plane only as far as smoothing allows.
+        // Collar already at 800: the goal is 200 mm, but the rod must go 300 mm, so the
+        // bottom lands 100 mm past the plane.
         let plan = planned(&row(vec![straight("a", 0.0, 800.0, [300.0, 2000.0])]));
         assert!((plan.holes[0].length_mm - 300.0).abs() < 1e-6);
         assert!((plan.holes[0].deviation_mm - 100.0).abs() < 1e-6);

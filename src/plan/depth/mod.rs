@@ -18,6 +18,7 @@ pub mod evaluate;
 pub mod model;
 pub mod neighbours;
 pub mod outcome;
+mod polish;
 pub mod problem;
 pub mod settings;
 pub mod solve;

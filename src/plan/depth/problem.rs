@@ -233,3 +233,66 @@ impl DepthProblem {
         Ok((self.p_upper.to_clarabel(), self.a.to_clarabel(), cones))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tiny() -> DepthProblem {
+        DepthProblem {
+            schema: PROBLEM_SCHEMA,
+            variables: vec!["a".into(), "b".into()],
+            p_upper: Csc::from_triplets(2, 2, vec![(0, 0, 2.0), (0, 1, -1.0), (1, 1, 2.0)]),
+            q: vec![-1.0, -1.0],
+            objective_constant: 0.0,
+            a: Csc::from_triplets(2, 2, vec![(0, 0, 1.0), (1, 1, 1.0)]),
+            b: vec![10.0, 10.0],
+            cones: vec![Cone::Nonnegative(2)],
+        }
+    }
+
+    #[test]
+    fn triplets_are_sorted_and_repeats_added() {
+        let m = Csc::from_triplets(2, 2, vec![(1, 1, 1.0), (0, 1, 2.0), (1, 1, 3.0)]);
+        assert_eq!(m.colptr, vec![0, 0, 2]);
+        assert_eq!(m.rowval, vec![0, 1]);
+        assert_eq!(m.nzval, vec![2.0, 4.0]);
+    }
+
+    #[test]
+    fn json_round_trip_is_exact() {
+        let text = serde_json::to_string(&tiny()).unwrap();
+        let back: DepthProblem = serde_json::from_str(&text).unwrap();
+        assert_eq!(back, tiny());
+    }
+
+    #[test]
+    fn an_entry_below_the_diagonal_is_refused() {
+        let mut p = tiny();
+        p.p_upper = Csc::from_triplets(2, 2, vec![(0, 0, 2.0), (1, 0, -1.0), (1, 1, 2.0)]);
+        assert!(matches!(
+            p.check(),
+            Err(DepthError::MalformedProblem { .. })
+        ));
+    }
+
+    #[test]
+    fn edited_sizes_are_refused_not_panicked_on() {
+        let mut short_colptr = tiny();
+        short_colptr.a.colptr.pop();
+        assert!(short_colptr.to_clarabel().is_err());
+        let mut stray_row = tiny();
+        stray_row.a.rowval[1] = 7;
+        assert!(stray_row.to_clarabel().is_err());
+        let mut cones = tiny();
+        cones.cones = vec![Cone::Nonnegative(1)];
+        assert!(cones.to_clarabel().is_err());
+        let mut nan = tiny();
+        nan.q[0] = f64::NAN;
+        assert!(nan.to_clarabel().is_err());
+        let mut future = tiny();
+        future.schema = 2;
+        assert!(future.check().is_err());
+        assert!(tiny().to_clarabel().is_ok());
+    }
+}

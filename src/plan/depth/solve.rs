@@ -8,6 +8,7 @@ use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus};
 use serde::{Deserialize, Serialize};
 
 use super::error::DepthError;
+use super::polish::{objective, polish};
 use super::problem::DepthProblem;
 
 /// How the solve ended; mirrors Clarabel's `SolverStatus`, plus `SetupFailed` for data
@@ -96,6 +97,8 @@ pub struct QpSolution {
     pub lengths_mm: Vec<f64>,
     /// The objective, mm² (weighted sum of squared misses and steps).
     pub objective_mm2: f64,
+    /// Whether the active-set polish ([`polish`]) refined the interior-point lengths.
+    pub polished: bool,
     /// Interior-point iterations.
     pub iterations: u32,
     /// Wall-clock solve time reported by Clarabel, s.
@@ -123,10 +126,6 @@ pub enum QpOutcome {
 fn settings() -> DefaultSettings<f64> {
     DefaultSettings {
         verbose: false,
-        tol_gap_abs: 1e-12,
-        tol_gap_rel: 1e-12,
-        tol_feas: 1e-12,
-        tol_ktratio: 1e-10,
         ..DefaultSettings::default()
     }
 }
@@ -156,11 +155,57 @@ pub fn solve_problem(problem: &DepthProblem) -> Result<QpOutcome, DepthError> {
             ),
         }));
     }
+    let polished = polish(problem, &solution.x, &solution.z, &solution.s);
+    let lengths_mm = polished.clone().unwrap_or_else(|| solution.x.clone());
     Ok(QpOutcome::Solved(QpSolution {
         status,
-        lengths_mm: solution.x.clone(),
-        objective_mm2: solution.obj_val + problem.objective_constant,
+        objective_mm2: objective(problem, &lengths_mm),
+        lengths_mm,
+        polished: polished.is_some(),
         iterations: solution.iterations,
         solve_time_s: solution.solve_time,
     }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::plan::depth::{Cone, Csc, PROBLEM_SCHEMA};
+
+    /// min (x − 3)² = ½·2x² − 6x + 9, with x ≤ b0 and −x ≤ b1.
+    fn one_variable(b: [f64; 2]) -> DepthProblem {
+        DepthProblem {
+            schema: PROBLEM_SCHEMA,
+            variables: vec!["x".into()],
+            p_upper: Csc::from_triplets(1, 1, vec![(0, 0, 2.0)]),
+            q: vec![-6.0],
+            objective_constant: 9.0,
+            a: Csc::from_triplets(2, 1, vec![(0, 0, 1.0), (1, 0, -1.0)]),
+            b: b.to_vec(),
+            cones: vec![Cone::Nonnegative(2)],
+        }
+    }
+
+    #[test]
+    fn an_unconstrained_minimum_is_found() {
+        match solve_problem(&one_variable([10.0, 10.0])) {
+            Ok(QpOutcome::Solved(s)) => {
+                assert!((s.lengths_mm[0] - 3.0).abs() < 1e-9);
+                assert!(s.objective_mm2.abs() < 1e-9);
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn crossed_bounds_are_reported_infeasible() {
+        // x ≤ 1 and x ≥ 2.
+        match solve_problem(&one_variable([1.0, -2.0])) {
+            Ok(QpOutcome::Failed(f)) => {
+                assert_eq!(f.status, SolveStatus::PrimalInfeasible);
+                assert!(f.reason.contains("length bounds"), "{}", f.reason);
+            }
+            other => panic!("{other:?}"),
+        }
+    }
 }
