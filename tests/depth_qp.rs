@@ -277,6 +277,10 @@ fn dumped_problem_re_solves_to_the_same_answer() {
         Ok(QpOutcome::Solved(s)) => s,
         other => panic!("{other:?}"),
     };
+    assert!(
+        solution.polished,
+        "the active-set polish should hold on this face"
+    );
     let again = evaluate(&input, &solution).unwrap();
     for (a, b) in plan.holes.iter().zip(&again.holes) {
         assert!(

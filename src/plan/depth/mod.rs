@@ -5,11 +5,12 @@
 //! of the design length would leave an equally uneven next face. Each hole is instead
 //! drilled to the length that puts its bottom on the target plane Z_G = z_target, cut holes
 //! an overdrill past it. Where rod and feed limits forbid that, the QP trades each bottom's
-//! miss against steps between neighbouring bottoms ([`assemble`] states it).
+//! miss against steps between neighbouring bottoms ([`assemble`](mod@assemble) states it).
 //!
 //! [`model`] holds the input, [`neighbours`] the smoothing pairs, [`problem`] the
-//! replayable QP, [`solve`] the Clarabel call, [`evaluate`] and [`outcome`] the report, and
-//! [`compensate`] chains them.
+//! replayable QP, [`solve`] the Clarabel call (followed by an active-set polish that makes
+//! its answer exact), [`evaluate`](mod@evaluate) and [`outcome`] the report, and
+//! [`compensate`](fn@compensate) chains them.
 
 pub mod assemble;
 pub mod compensate;
