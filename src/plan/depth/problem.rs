@@ -67,8 +67,13 @@ fn malformed(reason: String) -> DepthError {
 }
 
 impl Csc {
-    /// Builds from (row, col, value) triplets; repeated entries are added.
-    pub fn from_triplets(rows: usize, cols: usize, mut entries: Vec<(usize, usize, f64)>) -> Csc {
+    /// Builds from (row, col, value) triplets; repeated entries are added. Indices must be
+    /// inside `rows × cols` (the assembler's own; a dumped problem is checked instead).
+    pub(crate) fn from_triplets(
+        rows: usize,
+        cols: usize,
+        mut entries: Vec<(usize, usize, f64)>,
+    ) -> Csc {
         entries.sort_by_key(|&(r, c, _)| (c, r));
         let mut colptr = vec![0; cols + 1];
         let mut rowval: Vec<usize> = Vec::with_capacity(entries.len());
