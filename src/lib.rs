@@ -17,6 +17,7 @@ pub mod kinematics;
 pub mod locate;
 pub mod obs;
 pub mod pattern;
+pub mod plan;
 pub mod reach;
 pub mod render;
 pub mod rig;
