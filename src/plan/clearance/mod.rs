@@ -1,0 +1,64 @@
+//! Clearance (plan stage 4): how close the booms come to each other, to the rock and to the
+//! carriage, at a configuration and along a move, with parry3d.
+//!
+//! [`geometry`] holds the solids' dimensions and the margins (the rig file's `clearance`
+//! section); [`name`] names the solids; [`solid`] is one convex solid and the signed distance
+//! of two; [`boom_solids`] places a boom's solids along its D-H chain; [`rock`] is the tunnel
+//! as half-spaces; [`model`] runs the static queries for one carriage pose; [`motion`]
+//! checks a move by conservative sampling in joint space. A clearance violation is an
+//! outcome ([`Clearance::is_clear`]), never an error; [`ClearanceError`] is for bad input.
+
+pub mod boom_solids;
+pub mod geometry;
+pub mod model;
+pub mod motion;
+pub mod name;
+pub mod rock;
+mod solid;
+
+pub use boom_solids::PosedBoom;
+pub use geometry::{
+    BoomSolidsGeometry, CarriageBodyGeometry, ClearanceGeometry, DrillGeometry, FeedGeometry,
+    Margins,
+};
+pub use model::{Clearance, ClearanceModel};
+pub use motion::{DEFAULT_MOTION_STEP_MM, MotionBound, MotionClearance};
+pub use name::{BoomPart, RockSurface, SolidName};
+pub use rock::{ARCH_CHORDS, FacePlane};
+
+/// Why a clearance model or query could not be set up.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ClearanceError {
+    /// A dimension or margin of the clearance section is impossible.
+    #[error("clearance.{field}: {value} {reason}")]
+    Geometry {
+        /// Which field, e.g. "left.feed.length_mm".
+        field: String,
+        /// The value given.
+        value: f64,
+        /// What is wrong with it.
+        reason: &'static str,
+    },
+    /// A joint value or pose entry is NaN or infinite.
+    #[error("{what}: {value} is not a finite number")]
+    NotFinite {
+        /// Which value.
+        what: String,
+        /// The value given.
+        value: f64,
+    },
+    /// The tunnel profile is impossible.
+    #[error("tunnel profile: {0}")]
+    Profile(String),
+    /// The face plane has no direction or is not finite.
+    #[error("face plane through {point:?} with normal {normal:?} is degenerate")]
+    FacePlane {
+        /// The point given, mm in {G}.
+        point: [f64; 3],
+        /// The normal given.
+        normal: [f64; 3],
+    },
+    /// The motion sampling step is not a positive length.
+    #[error("motion step must be a positive length in mm, got {0}")]
+    Step(f64),
+}

@@ -1,0 +1,201 @@
+//! The clearance model of one carriage pose: both booms, the carriage body and the rock,
+//! with the three static queries (boom-to-boom, boom-to-rock, boom-to-carriage).
+//!
+//! Everything is placed in the carriage frame {C}: the rock is moved there once, from the
+//! face frame through T_C^G, and each boom configuration becomes a [`PosedBoom`] once, so
+//! the thousands of pair queries a plan needs only run parry's distance routines.
+
+use nalgebra::Vector3;
+
+use super::ClearanceError;
+use super::boom_solids::PosedBoom;
+use super::geometry::{ClearanceGeometry, Margins};
+use super::motion::MotionBound;
+use super::name::SolidName;
+use super::rock::{FacePlane, Rock};
+use super::solid::Solid;
+use crate::kinematics::Pose;
+use crate::rig::{Boom, JointVector, Rig, Side};
+use crate::site::Profile;
+
+/// The closest pair of solids of one query and how close they are.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Clearance {
+    /// The first solid (a boom part).
+    pub a: SolidName,
+    /// The second solid.
+    pub b: SolidName,
+    /// Signed distance, mm: the gap, or minus the penetration depth when they overlap.
+    pub distance_mm: f64,
+    /// The margin this pair is held to, mm.
+    pub margin_mm: f64,
+}
+
+impl Clearance {
+    /// Distance beyond the margin, mm (negative when the margin is violated).
+    pub fn slack_mm(&self) -> f64 {
+        self.distance_mm - self.margin_mm
+    }
+
+    /// Whether the pair keeps its margin.
+    pub fn is_clear(&self) -> bool {
+        self.slack_mm() >= 0.0
+    }
+}
+
+impl std::fmt::Display for Clearance {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let rel = if self.is_clear() { ">=" } else { "<" };
+        write!(
+            f,
+            "{} vs {}: {:.0} mm {rel} {:.0} mm",
+            self.a, self.b, self.distance_mm, self.margin_mm
+        )
+    }
+}
+
+/// Both booms' solids, the carriage body and the rock, for one carriage pose.
+#[derive(Debug, Clone)]
+pub struct ClearanceModel {
+    pub(crate) left: Boom,
+    pub(crate) right: Boom,
+    pub(crate) geometry: ClearanceGeometry,
+    rock_in_carriage: Rock,
+    carriage: Solid,
+    pub(crate) bound_left: MotionBound,
+    pub(crate) bound_right: MotionBound,
+}
+
+impl ClearanceModel {
+    /// Builds the model for the carriage at `carriage_in_face` (T_C^G) in a tunnel of
+    /// `profile` whose face is `face` (both in the face frame {G}).
+    pub fn new(
+        rig: &Rig,
+        geometry: &ClearanceGeometry,
+        profile: &Profile,
+        face: &FacePlane,
+        carriage_in_face: &Pose,
+    ) -> Result<ClearanceModel, ClearanceError> {
+        geometry.validate()?;
+        let m = carriage_in_face.to_homogeneous();
+        if let Some(v) = m.iter().find(|v| !v.is_finite()) {
+            return Err(ClearanceError::NotFinite {
+                what: "carriage_in_face".into(),
+                value: *v,
+            });
+        }
+        let rock_in_carriage = Rock::in_face(profile, face)?.placed_in(carriage_in_face);
+        let c = &geometry.carriage;
+        let centre = Vector3::new(
+            (c.x_mm.0 + c.x_mm.1) / 2.0,
+            (c.y_mm.0 + c.y_mm.1) / 2.0,
+            (c.z_mm.0 + c.z_mm.1) / 2.0,
+        );
+        let half = Vector3::new(
+            (c.x_mm.1 - c.x_mm.0) / 2.0,
+            (c.y_mm.1 - c.y_mm.0) / 2.0,
+            (c.z_mm.1 - c.z_mm.0) / 2.0,
+        );
+        let carriage_pose = Pose::translation(centre.x, centre.y, centre.z);
+        Ok(ClearanceModel {
+            bound_left: MotionBound::new(&rig.left, &geometry.left),
+            bound_right: MotionBound::new(&rig.right, &geometry.right),
+            left: rig.left.clone(),
+            right: rig.right.clone(),
+            geometry: geometry.clone(),
+            rock_in_carriage,
+            carriage: Solid::cuboid(SolidName::Carriage, &carriage_pose, half),
+        })
+    }
+
+    /// The margins every query is held to.
+    pub fn margins(&self) -> &Margins {
+        &self.geometry.margins
+    }
+
+    /// The solids of the `side` boom at `joints`; build once, query many times.
+    pub fn pose(&self, side: Side, joints: &JointVector) -> Result<PosedBoom, ClearanceError> {
+        match side {
+            Side::Left => PosedBoom::new(&self.left, &self.geometry.left, joints),
+            Side::Right => PosedBoom::new(&self.right, &self.geometry.right, joints),
+        }
+    }
+
+    /// The closest pair between two booms' solids, against the boom-to-boom margin.
+    pub fn boom_to_boom(&self, a: &PosedBoom, b: &PosedBoom) -> Clearance {
+        let (sa, sb) = (a.solids(), b.solids());
+        let mut pairs = [(0.0, 0, 0); 16];
+        for (k, pair) in pairs.iter_mut().enumerate() {
+            let (i, j) = (k / 4, k % 4);
+            *pair = (sa[i].distance_lower_bound(&sb[j]), i, j);
+        }
+        pairs.sort_unstable_by(|x, y| x.0.total_cmp(&y.0));
+        let mut best = (f64::INFINITY, 0, 0);
+        for (lower, i, j) in pairs {
+            if lower >= best.0 {
+                break;
+            }
+            let d = sa[i].signed_distance(&sb[j]);
+            if d < best.0 {
+                best = (d, i, j);
+            }
+        }
+        Clearance {
+            a: sa[best.1].name,
+            b: sb[best.2].name,
+            distance_mm: best.0,
+            margin_mm: self.geometry.margins.boom_to_boom_mm,
+        }
+    }
+
+    /// The boom solid closest to the rock (walls, roof or arch, floor, face), against the
+    /// boom-to-rock margin. The feed's front standoff is not checked (see [`PosedBoom`]).
+    pub fn boom_to_rock(&self, boom: &PosedBoom) -> Clearance {
+        let mut best = (f64::INFINITY, boom.solids()[0].name, SolidName::Carriage);
+        for solid in boom.rock_solids() {
+            let (surface, d) = self.rock_in_carriage.clearance(solid);
+            if d < best.0 {
+                best = (d, solid.name, SolidName::Rock(surface));
+            }
+        }
+        Clearance {
+            a: best.1,
+            b: best.2,
+            distance_mm: best.0,
+            margin_mm: self.geometry.margins.boom_to_rock_mm,
+        }
+    }
+
+    /// The boom solid closest to the carriage body, against the boom-to-carriage margin.
+    pub fn boom_to_carriage(&self, boom: &PosedBoom) -> Clearance {
+        let mut best = (f64::INFINITY, boom.solids()[0].name);
+        for solid in boom.solids() {
+            let d = solid.signed_distance(&self.carriage);
+            if d < best.0 {
+                best = (d, solid.name);
+            }
+        }
+        Clearance {
+            a: best.1,
+            b: SolidName::Carriage,
+            distance_mm: best.0,
+            margin_mm: self.geometry.margins.boom_to_carriage_mm,
+        }
+    }
+
+    /// The tightest of rock, carriage and (when given) the other boom for `boom`: the
+    /// clearance with the least slack beyond its margin.
+    pub fn worst(&self, boom: &PosedBoom, other: Option<&PosedBoom>) -> Clearance {
+        let mut worst = self.boom_to_rock(boom);
+        let mut consider = |c: Clearance| {
+            if c.slack_mm() < worst.slack_mm() {
+                worst = c;
+            }
+        };
+        consider(self.boom_to_carriage(boom));
+        if let Some(other) = other {
+            consider(self.boom_to_boom(boom, other));
+        }
+        worst
+    }
+}

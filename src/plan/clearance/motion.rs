@@ -1,0 +1,150 @@
+//! Clearance along a move: one boom goes from one joint vector to another along the
+//! straight line in joint space while the other boom stands still.
+//!
+//! **Step bound.** On the line q(t) = q_a + t (q_b − q_a), t ∈ [0, 1], no point of the moving
+//! boom's solids travels faster than M = Σ_i R_i |Δq_i| mm per unit t, where R_i bounds the
+//! distance from joint i's axis to any point of the solids beyond it ([`MotionBound`]: the
+//! sum of |a_{j−1}| + |d_j| over the links after joint i, the feed or drill length behind
+//! the bit, and the largest cross-section radius; R = 1 for the prismatic feed extension).
+//! Every distance to a still solid therefore changes by at most M |t − t'|, and so does the
+//! slack (distance minus margin, least over all pairs).
+//!
+//! **Sampling.** From a sample with slack s the next one is `max(step_mm, s) / M` further on
+//! (conservative advancement: far from everything, big strides; near a margin, steps of
+//! `step_mm` of boom travel). Between samples t_a, t_b with slacks s_a, s_b the slack is at
+//! least (s_a + s_b − M (t_b − t_a)) / 2, and the least of these over the move is reported as
+//! a guaranteed lower bound. A move is clear when that bound is ≥ 0; one that never samples
+//! below its margin can still fail by up to `step_mm / 2`, which errs on the safe side.
+//! Sampling stops at the first sample that breaks a margin.
+
+use super::ClearanceError;
+use super::boom_solids::PosedBoom;
+use super::geometry::BoomSolidsGeometry;
+use super::model::{Clearance, ClearanceModel};
+use crate::rig::{Boom, JOINTS, JointKind, JointVector, Side};
+
+/// Default boom travel between samples near a margin, mm.
+pub const DEFAULT_MOTION_STEP_MM: f64 = 20.0;
+
+/// Per joint, the most any point of a boom's solids moves per unit of that joint (mm per
+/// radian, or mm per mm for the feed extension).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MotionBound {
+    /// R_i, base to feed.
+    pub reach_mm: [f64; JOINTS],
+}
+
+impl MotionBound {
+    /// The bound for `boom` carrying the solids of `geometry`.
+    pub fn new(boom: &Boom, geometry: &BoomSolidsGeometry) -> MotionBound {
+        let (f, d) = (&geometry.feed, &geometry.drill);
+        let rear = f.length_mm.max(d.front_behind_bit_mm + d.length_mm);
+        let feed_cross = (f.width_mm / 2.0).hypot(f.centre_y_mm.abs() + f.height_mm / 2.0);
+        let drill_cross = (d.width_mm / 2.0).hypot(d.centre_y_mm.abs() + d.height_mm / 2.0);
+        let cross = feed_cross.max(drill_cross).max(geometry.arm_radius_mm);
+        let extent: [f64; JOINTS] = std::array::from_fn(|j| {
+            let joint = &boom.joints[j];
+            joint.a_prev.abs()
+                + match joint.kind {
+                    JointKind::Revolute { d } => d.abs(),
+                    JointKind::Prismatic { .. } => joint.min.abs().max(joint.max.abs()),
+                }
+        });
+        let reach_mm = std::array::from_fn(|i| {
+            if boom.joints[i].kind.is_revolute() {
+                extent[i + 1..].iter().sum::<f64>() + rear + cross
+            } else {
+                1.0
+            }
+        });
+        MotionBound { reach_mm }
+    }
+
+    /// M: the most any point moves over the whole straight move from `from` to `to`, mm.
+    pub fn travel_mm(&self, from: &JointVector, to: &JointVector) -> f64 {
+        (0..JOINTS)
+            .map(|i| self.reach_mm[i] * (to[i] - from[i]).abs())
+            .sum()
+    }
+}
+
+/// The clearance of a whole move.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MotionClearance {
+    /// The sampled configuration with the least slack, and where on the move it is
+    /// (t ∈ [0, 1]).
+    pub worst: (f64, Clearance),
+    /// The first sample that breaks a margin, if any (sampling stops there).
+    pub clash: Option<(f64, Clearance)>,
+    /// A guaranteed lower bound on the slack over the whole move, mm.
+    pub slack_lower_bound_mm: f64,
+    /// M, the bound on any point's travel over the move, mm.
+    pub travel_bound_mm: f64,
+    /// How many configurations were checked.
+    pub samples: usize,
+}
+
+impl MotionClearance {
+    /// Whether the whole move provably keeps every margin.
+    pub fn is_clear(&self) -> bool {
+        self.clash.is_none() && self.slack_lower_bound_mm >= 0.0
+    }
+}
+
+impl ClearanceModel {
+    /// Checks the move of the `side` boom from `from` to `to` against the rock, the carriage
+    /// and, when given, the other boom standing at `other`. `step_mm` is the boom travel
+    /// between samples near a margin ([`DEFAULT_MOTION_STEP_MM`]).
+    pub fn motion(
+        &self,
+        side: Side,
+        from: &JointVector,
+        to: &JointVector,
+        other: Option<&PosedBoom>,
+        step_mm: f64,
+    ) -> Result<MotionClearance, ClearanceError> {
+        if !(step_mm.is_finite() && step_mm > 0.0) {
+            return Err(ClearanceError::Step(step_mm));
+        }
+        let bound = match side {
+            Side::Left => &self.bound_left,
+            Side::Right => &self.bound_right,
+        };
+        let at = |t: f64| -> Result<Clearance, ClearanceError> {
+            let q: JointVector = std::array::from_fn(|i| from[i] + t * (to[i] - from[i]));
+            Ok(self.worst(&self.pose(side, &q)?, other))
+        };
+        let end = at(1.0)?;
+        let mut prev = (0.0, at(0.0)?);
+        let travel = bound.travel_mm(from, to);
+        let mut out = MotionClearance {
+            worst: prev,
+            clash: None,
+            slack_lower_bound_mm: prev.1.slack_mm(),
+            travel_bound_mm: travel,
+            samples: 1,
+        };
+        if prev.1.slack_mm() < 0.0 {
+            out.clash = Some(prev);
+            return Ok(out);
+        }
+        while prev.0 < 1.0 && travel > 0.0 {
+            let (t0, c0) = prev;
+            let t = (t0 + step_mm.max(c0.slack_mm()) / travel).min(1.0);
+            let c = if t >= 1.0 { end } else { at(t)? };
+            let (s0, s) = (c0.slack_mm(), c.slack_mm());
+            let between = 0.5 * (s0 + s - travel * (t - t0));
+            out.slack_lower_bound_mm = out.slack_lower_bound_mm.min(s).min(between);
+            out.samples += 1;
+            if s < out.worst.1.slack_mm() {
+                out.worst = (t, c);
+            }
+            if s < 0.0 {
+                out.clash = Some((t, c));
+                return Ok(out);
+            }
+            prev = (t, c);
+        }
+        Ok(out)
+    }
+}

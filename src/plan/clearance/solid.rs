@@ -1,0 +1,145 @@
+//! A named convex solid and the signed distance between two of them, in parry3d.
+//!
+//! Every solid is a convex core (a segment or a box) swept by a ball of some radius: a
+//! capsule is a segment with its radius, a box has radius zero. The signed distance of two
+//! solids is the distance of their cores less both radii; when the cores overlap, parry's
+//! EPA gives the penetration depth, so overlaps come out negative rather than as zero. All
+//! solids of one query live in the same frame (the carriage frame {C} in this module), so
+//! segments carry world coordinates and boxes a pose.
+
+use nalgebra::Vector3;
+use parry3d_f64::math::{Mat3, Pose as ParryPose, Rotation, Vector};
+use parry3d_f64::query::details::{
+    contact_support_map_support_map, distance_cuboid_cuboid, distance_segment_segment,
+    distance_support_map_support_map,
+};
+use parry3d_f64::shape::{Cuboid, Segment, SupportMap};
+
+use super::name::SolidName;
+use crate::kinematics::Pose;
+
+/// The convex core of a solid.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Core {
+    /// A segment, endpoints in the query frame (mm).
+    Segment(Segment),
+    /// A box with its pose in the query frame (half extents in mm).
+    Cuboid(Cuboid, ParryPose),
+}
+
+/// A named convex solid: a core swept by a ball of `radius_mm`.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Solid {
+    pub name: SolidName,
+    pub core: Core,
+    pub radius_mm: f64,
+    /// Centre and radius of a sphere holding the whole solid, for cheap lower bounds.
+    pub bound_centre: Vector,
+    pub bound_radius_mm: f64,
+}
+
+impl Solid {
+    /// A capsule from `a` to `b` (mm, query frame).
+    pub fn capsule(name: SolidName, a: Vector3<f64>, b: Vector3<f64>, radius_mm: f64) -> Solid {
+        let (a, b) = (vector(&a), vector(&b));
+        Solid {
+            name,
+            core: Core::Segment(Segment::new(a, b)),
+            radius_mm,
+            bound_centre: (a + b) * 0.5,
+            bound_radius_mm: (b - a).length() * 0.5 + radius_mm,
+        }
+    }
+
+    /// A box of `half_extents_mm` centred at and aligned with `centre_pose` (query frame).
+    pub fn cuboid(name: SolidName, centre_pose: &Pose, half_extents_mm: Vector3<f64>) -> Solid {
+        let pose = parry_pose(centre_pose);
+        let half = vector(&half_extents_mm);
+        Solid {
+            name,
+            core: Core::Cuboid(Cuboid::new(half), pose),
+            radius_mm: 0.0,
+            bound_centre: pose.translation,
+            bound_radius_mm: half.length(),
+        }
+    }
+
+    /// A lower bound on the distance to `other` from the bounding spheres, mm.
+    pub fn distance_lower_bound(&self, other: &Solid) -> f64 {
+        (self.bound_centre - other.bound_centre).length()
+            - self.bound_radius_mm
+            - other.bound_radius_mm
+    }
+
+    /// max over the solid of `dir · x` (`dir` a unit vector in the query frame), mm.
+    pub fn support(&self, dir: Vector) -> f64 {
+        let core = match &self.core {
+            Core::Segment(s) => dir.dot(s.local_support_point(dir)),
+            Core::Cuboid(c, pose) => dir.dot(c.support_point(pose, dir)),
+        };
+        core + self.radius_mm
+    }
+
+    /// Signed distance to `other`, mm: the gap when apart, minus the penetration depth when
+    /// they overlap.
+    pub fn signed_distance(&self, other: &Solid) -> f64 {
+        core_signed_distance(&self.core, &other.core) - self.radius_mm - other.radius_mm
+    }
+}
+
+fn core_signed_distance(a: &Core, b: &Core) -> f64 {
+    match (a, b) {
+        (Core::Segment(s1), Core::Segment(s2)) => {
+            distance_segment_segment(&ParryPose::IDENTITY, s1, s2)
+        }
+        (Core::Cuboid(c1, p1), Core::Cuboid(c2, p2)) => {
+            let pos12 = p1.inv_mul(p2);
+            let d = distance_cuboid_cuboid(&pos12, c1, c2);
+            if d > 0.0 {
+                d
+            } else {
+                // EPA rather than parry's cuboid SAT contact, which reports 0 when a vertex
+                // of one box lies on a face plane of the other.
+                contact_support_map_support_map(&pos12, c1, c2, 0.0)
+                    .map_or(0.0, |c| c.dist.min(0.0))
+            }
+        }
+        (Core::Segment(s), Core::Cuboid(c, p)) | (Core::Cuboid(c, p), Core::Segment(s)) => {
+            // The segment is in query coordinates, i.e. at the identity pose.
+            let d = distance_support_map_support_map(p, s, c);
+            if d > 0.0 {
+                d
+            } else {
+                contact_support_map_support_map(p, s, c, 0.0).map_or(0.0, |c| c.dist.min(0.0))
+            }
+        }
+    }
+}
+
+/// A nalgebra vector as parry's.
+pub(crate) fn vector(v: &Vector3<f64>) -> Vector {
+    Vector::new(v.x, v.y, v.z)
+}
+
+/// A nalgebra pose (rotation matrix + translation) as parry's (quaternion + translation).
+pub(crate) fn parry_pose(pose: &Pose) -> ParryPose {
+    let m = pose.rotation.matrix();
+    // glam matrices are column-major.
+    let cols = [
+        m[(0, 0)],
+        m[(1, 0)],
+        m[(2, 0)],
+        m[(0, 1)],
+        m[(1, 1)],
+        m[(2, 1)],
+        m[(0, 2)],
+        m[(1, 2)],
+        m[(2, 2)],
+    ];
+    let rotation = Rotation::from_mat3(&Mat3::from_cols_array(&cols));
+    ParryPose::from_parts(vector(&pose.translation.vector), rotation)
+}
+
+#[cfg(test)]
+#[path = "solid_tests.rs"]
+mod tests;
