@@ -15,7 +15,10 @@
 //! least (s_a + s_b − M (t_b − t_a)) / 2, and the least of these over the move is reported as
 //! a guaranteed lower bound. A move is clear when that bound is ≥ 0; one that never samples
 //! below its margin can still fail by up to `step_mm / 2`, which errs on the safe side.
-//! Sampling stops at the first sample that breaks a margin.
+//! The bound is a certificate, not an estimate: it is within `step_mm / 2` of the truth only
+//! near a margin (far from everything the big strides leave it at about half the slack).
+//! The worst sample is an upper bound on the least slack. Sampling stops at the first
+//! sample that breaks a margin.
 
 use super::ClearanceError;
 use super::boom_solids::PosedBoom;

@@ -1,0 +1,268 @@
+//! Clearance on the paper rig: the aligned booms of METHOD.md §6, booms swung into each
+//! other, a feed pushed into the wall, and a move that clashes only midway.
+
+use jumbo::kinematics::Pose;
+use jumbo::locate::{Inputs, Method, RootRule, locate};
+use jumbo::plan::clearance::{
+    BoomPart, ClearanceError, ClearanceGeometry, ClearanceModel, DEFAULT_MOTION_STEP_MM, FacePlane,
+    RockSurface, SolidName,
+};
+use jumbo::rig::{JointVector, Rig, Side, paper_rig};
+use jumbo::site::{Site, paper_site};
+use nalgebra::Vector3;
+
+const LEFT: [f64; 6] = [-25.840, -9.624, 0.309, 9.185, 28.330, 1183.680];
+const RIGHT: [f64; 6] = [25.356, -10.063, 0.369, 9.053, -28.969, 1097.002];
+
+fn part(side: Side, part: BoomPart) -> SolidName {
+    SolidName::Boom { side, part }
+}
+
+/// The paper scene: the carriage located from the alignment readings, the face through the
+/// two bits (vertical), and the booms' joints at those readings.
+struct Scene {
+    rig: Rig,
+    site: Site,
+    carriage_in_face: Pose,
+    face: FacePlane,
+    left: JointVector,
+    right: JointVector,
+}
+
+fn paper_scene() -> Scene {
+    let rig = paper_rig();
+    let site = paper_site();
+    let inputs = Inputs {
+        rig: &rig,
+        site: &site,
+        left: Some(LEFT),
+        right: Some(RIGHT),
+        survey: None,
+    };
+    let location = locate(&inputs, &Method::Dual(RootRule::Agreement)).unwrap();
+    let carriage_in_face = location.carriage_in_face.unwrap();
+    let left = rig.left.joints_from_readings(&LEFT).unwrap();
+    let right = rig.right.joints_from_readings(&RIGHT).unwrap();
+    let bit = |boom: &jumbo::rig::Boom, q| {
+        carriage_in_face * nalgebra::Point3::from(boom.feed_in_carriage(q).translation.vector)
+    };
+    let (bl, br) = (bit(&rig.left, &left), bit(&rig.right, &right));
+    let face = FacePlane {
+        point_in_face: bl.coords,
+        normal_into_rock: (bl - br).cross(&Vector3::y()),
+    };
+    Scene {
+        rig,
+        site,
+        carriage_in_face,
+        face,
+        left,
+        right,
+    }
+}
+
+fn model(s: &Scene, geometry: &ClearanceGeometry) -> ClearanceModel {
+    ClearanceModel::new(
+        &s.rig,
+        geometry,
+        &s.site.profile,
+        &s.face,
+        &s.carriage_in_face,
+    )
+    .unwrap()
+}
+
+#[test]
+fn aligned_paper_booms_are_clear_of_each_other_rock_and_carriage() {
+    let s = paper_scene();
+    let m = model(&s, &ClearanceGeometry::paper());
+    let l = m.pose(Side::Left, &s.left).unwrap();
+    let r = m.pose(Side::Right, &s.right).unwrap();
+    let bb = m.boom_to_boom(&l, &r);
+    assert!(bb.is_clear(), "{bb}");
+    assert_eq!(bb.margin_mm, 300.0);
+    for boom in [&l, &r] {
+        let rock = m.boom_to_rock(boom);
+        let body = m.boom_to_carriage(boom);
+        assert!(rock.is_clear() && body.is_clear(), "{rock}; {body}");
+    }
+}
+
+#[test]
+fn bit_contact_is_excluded_by_the_feed_standoff() {
+    // The aligned bits touch the face; without a standoff the feed's front is on it.
+    let s = paper_scene();
+    let mut geometry = ClearanceGeometry::paper();
+    geometry.left.feed.rock_standoff_mm = 0.0;
+    let m = model(&s, &geometry);
+    let rock = m.boom_to_rock(&m.pose(Side::Left, &s.left).unwrap());
+    assert_eq!(rock.a, part(Side::Left, BoomPart::Feed));
+    assert_eq!(rock.b, SolidName::Rock(RockSurface::Face));
+    assert!(rock.distance_mm <= 1e-6, "{rock}");
+}
+
+#[test]
+fn reference_boom_against_itself_shifted_sideways_by_a_metre() {
+    // A rig whose right boom is the left boom moved 1000 mm along −Y_C: every solid is
+    // parallel to its twin, so the widest (the 350-mm rock drill) sets the gap, 1000 − 350.
+    let s = paper_scene();
+    let mut rig = s.rig.clone();
+    rig.right = rig.left.clone();
+    rig.right.side = Side::Right;
+    rig.right.base_in_carriage.y -= 1000.0;
+    let shifted = Scene { rig, ..s };
+    let m = model(&shifted, &ClearanceGeometry::paper());
+    let q = shifted.rig.left.reference();
+    let c = m.boom_to_boom(
+        &m.pose(Side::Left, &q).unwrap(),
+        &m.pose(Side::Right, &q).unwrap(),
+    );
+    assert!((c.distance_mm - 650.0).abs() < 1e-9, "{c}");
+    assert_eq!(c.a, part(Side::Left, BoomPart::Drill));
+    assert_eq!(c.b, part(Side::Right, BoomPart::Drill));
+}
+
+#[test]
+fn booms_swung_into_each_other_clash_drill_on_drill() {
+    // Both booms swung 14° towards each other cross about 1.06 m ahead of the bases, where
+    // the rock drills sit: the two 350-mm drills overlap by their full height.
+    let s = paper_scene();
+    let m = model(&s, &ClearanceGeometry::paper());
+    let mut ql = s.rig.left.reference();
+    let mut qr = s.rig.right.reference();
+    ql[0] = (-14.0f64).to_radians();
+    qr[0] = 14.0f64.to_radians();
+    let c = m.boom_to_boom(
+        &m.pose(Side::Left, &ql).unwrap(),
+        &m.pose(Side::Right, &qr).unwrap(),
+    );
+    assert!(!c.is_clear());
+    assert!((c.distance_mm + 350.0).abs() < 1e-6, "{c}");
+    assert_eq!(c.a, part(Side::Left, BoomPart::Drill));
+    assert_eq!(c.b, part(Side::Right, BoomPart::Drill));
+    assert!(
+        c.to_string()
+            .starts_with("left rock drill vs right rock drill: -350 mm < 300")
+    );
+}
+
+#[test]
+fn feed_pushed_into_the_wall_reports_negative_rock_clearance() {
+    // Left boom swung fully left (47°), lowered (θ2 = 106°) and extended: the feed goes
+    // through the left wall below the spring line.
+    let s = paper_scene();
+    let m = model(&s, &ClearanceGeometry::paper());
+    let mut q = s.rig.left.reference();
+    q[0] = 47.0f64.to_radians();
+    q[1] = 106.0f64.to_radians();
+    q[5] = 3039.0;
+    let c = m.boom_to_rock(&m.pose(Side::Left, &q).unwrap());
+    assert!(c.distance_mm < 0.0, "{c}");
+    assert_eq!(c.a, part(Side::Left, BoomPart::Feed));
+    assert_eq!(c.b, SolidName::Rock(RockSurface::LeftWall));
+}
+
+/// The left boom raised (θ2 = 73.5°), feed slid out to 2600 mm, rotating the feed over the
+/// top of the boom (θ3 from 100° to 260°) while the right boom stands swung away (θ1 = −47°).
+fn over_the_top_move(s: &Scene) -> (JointVector, JointVector, JointVector) {
+    let mut from = s.rig.left.reference();
+    from[1] = 73.5f64.to_radians();
+    from[5] = 2600.0;
+    let mut to = from;
+    from[2] = 100.0f64.to_radians();
+    to[2] = 260.0f64.to_radians();
+    let mut right = s.rig.right.reference();
+    right[0] = (-47.0f64).to_radians();
+    (from, to, right)
+}
+
+#[test]
+fn motion_catches_the_arch_between_clear_ends() {
+    let s = paper_scene();
+    let m = model(&s, &ClearanceGeometry::paper());
+    let (from, to, right) = over_the_top_move(&s);
+    let still = m.pose(Side::Right, &right).unwrap();
+    for q in [&from, &to] {
+        let end = m.worst(&m.pose(Side::Left, q).unwrap(), Some(&still));
+        assert!(end.is_clear(), "end configuration not clear: {end}");
+    }
+    let motion = m
+        .motion(Side::Left, &from, &to, Some(&still), DEFAULT_MOTION_STEP_MM)
+        .unwrap();
+    assert!(!motion.is_clear());
+    let (t, c) = motion.clash.expect("a clash midway");
+    assert!(t > 0.0 && t < 1.0, "clash at t = {t}");
+    assert_eq!(c.a, part(Side::Left, BoomPart::Feed));
+    assert_eq!(c.b, SolidName::Rock(RockSurface::Arch));
+}
+
+#[test]
+fn motion_lower_bound_holds_against_dense_sampling() {
+    // A clear swing to the left: the sampler's certified bound must not exceed the slack at
+    // any of 2000 evenly spaced configurations, and its worst sample must not undercut them.
+    let s = paper_scene();
+    let m = model(&s, &ClearanceGeometry::paper());
+    let from = s.left;
+    let mut to = s.rig.left.reference();
+    to[0] = 20.0f64.to_radians();
+    let still = m.pose(Side::Right, &s.right).unwrap();
+    let motion = m
+        .motion(Side::Left, &from, &to, Some(&still), DEFAULT_MOTION_STEP_MM)
+        .unwrap();
+    assert!(motion.is_clear(), "{motion:?}");
+    let dense_min = (0..=2000)
+        .map(|k| {
+            let t = k as f64 / 2000.0;
+            let q: JointVector = std::array::from_fn(|i| from[i] + t * (to[i] - from[i]));
+            m.worst(&m.pose(Side::Left, &q).unwrap(), Some(&still))
+                .slack_mm()
+        })
+        .fold(f64::INFINITY, f64::min);
+    assert!(motion.slack_lower_bound_mm >= 0.0);
+    assert!(motion.slack_lower_bound_mm <= dense_min + 1e-9);
+    assert!(dense_min <= motion.worst.1.slack_mm() + 1e-9);
+    assert!(motion.samples < 2000, "{} samples", motion.samples);
+}
+
+#[test]
+fn bad_inputs_are_errors_that_name_the_value() {
+    let s = paper_scene();
+    let mut geometry = ClearanceGeometry::paper();
+    geometry.right.feed.length_mm = -1.0;
+    let err = ClearanceModel::new(
+        &s.rig,
+        &geometry,
+        &s.site.profile,
+        &s.face,
+        &s.carriage_in_face,
+    )
+    .unwrap_err();
+    assert!(
+        matches!(&err, ClearanceError::Geometry { field, .. } if field == "right.feed.length_mm")
+    );
+    assert!(
+        err.to_string().contains("right.feed.length_mm: -1"),
+        "{err}"
+    );
+    let m = model(&s, &ClearanceGeometry::paper());
+    let mut q = s.left;
+    q[3] = f64::NAN;
+    assert!(matches!(
+        m.pose(Side::Left, &q),
+        Err(ClearanceError::NotFinite { .. })
+    ));
+    assert!(matches!(
+        m.motion(Side::Left, &s.left, &s.left, None, 0.0),
+        Err(ClearanceError::Step(_))
+    ));
+}
+
+#[test]
+fn geometry_round_trips_through_ron_and_rejects_unknown_fields() {
+    let paper = ClearanceGeometry::paper();
+    let text = ron::to_string(&paper).unwrap();
+    let back: ClearanceGeometry = ron::from_str(&text).unwrap();
+    assert_eq!(back, paper);
+    let typo = text.replacen("arm_radius_mm", "arm_radius", 1);
+    assert!(ron::from_str::<ClearanceGeometry>(&typo).is_err());
+}
