@@ -6,6 +6,7 @@
 //! the thousands of pair queries a plan needs only run parry's distance routines.
 
 use nalgebra::Vector3;
+use parry3d_f64::math::Vector;
 
 use super::ClearanceError;
 use super::boom_solids::PosedBoom;
@@ -168,8 +169,27 @@ impl ClearanceModel {
 
     /// The boom solid closest to the carriage body, against the boom-to-carriage margin.
     pub fn boom_to_carriage(&self, boom: &PosedBoom) -> Clearance {
+        // The body is an axis-aligned box in {C}: the gap between a solid and the body is at
+        // least the widest gap across any of the body's face planes (a separating axis).
+        let c = &self.geometry.carriage;
+        let lower = |s: &Solid| {
+            let axes = [Vector::X, Vector::Y, Vector::Z];
+            let (lo, hi) = (
+                [c.x_mm.0, c.y_mm.0, c.z_mm.0],
+                [c.x_mm.1, c.y_mm.1, c.z_mm.1],
+            );
+            (0..3)
+                .map(|k| (-s.support(-axes[k]) - hi[k]).max(lo[k] - s.support(axes[k])))
+                .fold(f64::NEG_INFINITY, f64::max)
+        };
+        let mut order: [(f64, usize); 4] = std::array::from_fn(|i| (lower(&boom.solids()[i]), i));
+        order.sort_unstable_by(|x, y| x.0.total_cmp(&y.0));
         let mut best = (f64::INFINITY, boom.solids()[0].name);
-        for solid in boom.solids() {
+        for (lb, i) in order {
+            if lb >= best.0 {
+                break;
+            }
+            let solid = &boom.solids()[i];
             let d = solid.signed_distance(&self.carriage);
             if d < best.0 {
                 best = (d, solid.name);

@@ -13,7 +13,7 @@ use parry3d_f64::query::details::{
     contact_support_map_support_map, distance_cuboid_cuboid, distance_segment_segment,
     distance_support_map_support_map,
 };
-use parry3d_f64::shape::{Cuboid, Segment, SupportMap};
+use parry3d_f64::shape::{Cuboid, Segment};
 
 use super::name::SolidName;
 use crate::kinematics::Pose;
@@ -23,8 +23,9 @@ use crate::kinematics::Pose;
 pub(crate) enum Core {
     /// A segment, endpoints in the query frame (mm).
     Segment(Segment),
-    /// A box with its pose in the query frame (half extents in mm).
-    Cuboid(Cuboid, ParryPose),
+    /// A box with its pose in the query frame (half extents in mm), and its three half axes
+    /// (edge directions scaled by the half extents) in the query frame.
+    Cuboid(Cuboid, ParryPose, [Vector; 3]),
 }
 
 /// A named convex solid: a core swept by a ball of `radius_mm`.
@@ -33,8 +34,9 @@ pub(crate) struct Solid {
     pub name: SolidName,
     pub core: Core,
     pub radius_mm: f64,
-    /// Centre and radius of a sphere holding the whole solid, for cheap lower bounds.
-    pub bound_centre: Vector,
+    /// A capsule holding the whole solid (the solid itself for a capsule; for a box, its
+    /// longest axis swept by the half-diagonal of its cross-section), for cheap lower bounds.
+    pub bound_axis: Segment,
     pub bound_radius_mm: f64,
 }
 
@@ -46,8 +48,8 @@ impl Solid {
             name,
             core: Core::Segment(Segment::new(a, b)),
             radius_mm,
-            bound_centre: (a + b) * 0.5,
-            bound_radius_mm: (b - a).length() * 0.5 + radius_mm,
+            bound_axis: Segment::new(a, b),
+            bound_radius_mm: radius_mm,
         }
     }
 
@@ -55,27 +57,45 @@ impl Solid {
     pub fn cuboid(name: SolidName, centre_pose: &Pose, half_extents_mm: Vector3<f64>) -> Solid {
         let pose = parry_pose(centre_pose);
         let half = vector(&half_extents_mm);
+        let h = half_extents_mm;
+        let (long, cross) = if h.x >= h.y && h.x >= h.z {
+            (Vector::new(h.x, 0.0, 0.0), h.y.hypot(h.z))
+        } else if h.y >= h.z {
+            (Vector::new(0.0, h.y, 0.0), h.x.hypot(h.z))
+        } else {
+            (Vector::new(0.0, 0.0, h.z), h.x.hypot(h.y))
+        };
+        let r = centre_pose.rotation.matrix();
+        let half_axes: [Vector; 3] =
+            std::array::from_fn(|k| vector(&(r.column(k).into_owned() * half_extents_mm[k])));
         Solid {
             name,
-            core: Core::Cuboid(Cuboid::new(half), pose),
+            core: Core::Cuboid(Cuboid::new(half), pose, half_axes),
             radius_mm: 0.0,
-            bound_centre: pose.translation,
-            bound_radius_mm: half.length(),
+            bound_axis: Segment::new(pose.transform_point(-long), pose.transform_point(long)),
+            bound_radius_mm: cross,
         }
     }
 
-    /// A lower bound on the distance to `other` from the bounding spheres, mm.
+    /// A lower bound on the signed distance to `other`, from the bounding capsules, mm.
     pub fn distance_lower_bound(&self, other: &Solid) -> f64 {
-        (self.bound_centre - other.bound_centre).length()
+        distance_segment_segment(&ParryPose::IDENTITY, &self.bound_axis, &other.bound_axis)
             - self.bound_radius_mm
             - other.bound_radius_mm
     }
 
-    /// max over the solid of `dir · x` (`dir` a unit vector in the query frame), mm.
+    /// max over the solid of `dir · x` (`dir` a unit vector in the query frame), mm: the
+    /// support function, in closed form (a segment's better end; a box's centre plus
+    /// Σ |dir · half axis|).
     pub fn support(&self, dir: Vector) -> f64 {
         let core = match &self.core {
-            Core::Segment(s) => dir.dot(s.local_support_point(dir)),
-            Core::Cuboid(c, pose) => dir.dot(c.support_point(pose, dir)),
+            Core::Segment(s) => dir.dot(s.a).max(dir.dot(s.b)),
+            Core::Cuboid(_, pose, [u, v, w]) => {
+                dir.dot(pose.translation)
+                    + dir.dot(*u).abs()
+                    + dir.dot(*v).abs()
+                    + dir.dot(*w).abs()
+            }
         };
         core + self.radius_mm
     }
@@ -92,7 +112,7 @@ fn core_signed_distance(a: &Core, b: &Core) -> f64 {
         (Core::Segment(s1), Core::Segment(s2)) => {
             distance_segment_segment(&ParryPose::IDENTITY, s1, s2)
         }
-        (Core::Cuboid(c1, p1), Core::Cuboid(c2, p2)) => {
+        (Core::Cuboid(c1, p1, _), Core::Cuboid(c2, p2, _)) => {
             let pos12 = p1.inv_mul(p2);
             let d = distance_cuboid_cuboid(&pos12, c1, c2);
             if d > 0.0 {
@@ -104,7 +124,7 @@ fn core_signed_distance(a: &Core, b: &Core) -> f64 {
                     .map_or(0.0, |c| c.dist.min(0.0))
             }
         }
-        (Core::Segment(s), Core::Cuboid(c, p)) | (Core::Cuboid(c, p), Core::Segment(s)) => {
+        (Core::Segment(s), Core::Cuboid(c, p, _)) | (Core::Cuboid(c, p, _), Core::Segment(s)) => {
             // The segment is in query coordinates, i.e. at the identity pose.
             let d = distance_support_map_support_map(p, s, c);
             if d > 0.0 {

@@ -3,7 +3,7 @@
 use nalgebra::{Translation3, UnitQuaternion, Vector3};
 use parry3d_f64::math::Vector;
 use parry3d_f64::query;
-use parry3d_f64::shape::{Cuboid, HalfSpace};
+use parry3d_f64::shape::{Cuboid, HalfSpace, SupportMap};
 
 use super::*;
 use crate::plan::clearance::name::SolidName;
@@ -100,8 +100,11 @@ fn box_support_against_a_half_space_matches_parry() {
     let cube = Solid::cuboid(N, &pose, Vector3::repeat(500.0));
     // Lowest point of the turned cube: 1000 − 500 (cos 0.3 + sin 0.3).
     let expected = 1000.0 - 500.0 * (0.3f64.cos() + 0.3f64.sin());
-    let ours = -cube.support(Vector::new(0.0, -1.0, 0.0));
+    let down = Vector::new(0.0, -1.0, 0.0);
+    let ours = -cube.support(down);
     assert!((ours - expected).abs() < 1e-9);
+    let theirs = Cuboid::new(Vector::splat(500.0)).support_point(&parry_pose(&pose), down);
+    assert!((ours + down.dot(theirs)).abs() < 1e-9);
     let parry = query::distance(
         &ParryPose::IDENTITY,
         &HalfSpace::new(Vector::Y),
@@ -116,7 +119,7 @@ fn box_support_against_a_half_space_matches_parry() {
 }
 
 #[test]
-fn bounding_spheres_never_exceed_the_distance() {
+fn bounding_capsules_never_exceed_the_distance() {
     let a = boxed(Vector3::zeros(), Vector3::repeat(500.0));
     let b = Solid::capsule(
         N,
@@ -125,6 +128,15 @@ fn bounding_spheres_never_exceed_the_distance() {
         120.0,
     );
     assert!(a.distance_lower_bound(&b) <= a.signed_distance(&b));
+    // A long box against another: the bound is the gap less the cross-section half-diagonals.
+    let long = boxed(Vector3::zeros(), Vector3::new(2000.0, 150.0, 125.0));
+    let other = boxed(
+        Vector3::new(0.0, 1000.0, 0.0),
+        Vector3::new(2000.0, 150.0, 125.0),
+    );
+    let lower = long.distance_lower_bound(&other);
+    assert!((lower - (1000.0 - 2.0 * 150f64.hypot(125.0))).abs() < 1e-9);
+    assert!(lower <= long.signed_distance(&other));
 }
 
 #[test]
