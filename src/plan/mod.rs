@@ -1,6 +1,11 @@
 //! Planning: everything between a located face and a plan the rig can load (issue 5).
 //!
-//! Each stage of the pipeline is its own module. [`depth`] chooses hole lengths so that the
-//! next face comes out flat; assignment, sequencing and clearance follow.
+//! One module per stage: [`collars`] places the pattern on the located face, [`depth`]
+//! chooses hole lengths so that the next face comes out flat (a Clarabel QP), [`targets`]
+//! solves joint targets, [`clearance`] measures how close booms, carriage and rock come
+//! (parry3d), [`sequence`] assigns and orders the holes (search around a Clarabel timing
+//! LP). [`pipeline`] runs them in order, [`file`] is the plan file the rig loads, and
+//! [`check`] re-verifies a plan independently of the planner.
 
+pub mod clearance;
 pub mod depth;
