@@ -20,7 +20,7 @@ fn sequence(c: &mut Criterion) {
                 println!(
                     "{n} holes: makespan {:.1} s, bound {:.1} s, gap {:.2} %, constructive {:.1} s, \
                      without conflicts {:.1} s, conflicts {} active / {} binding, orientation {:?}, \
-                     LP diff {:.1e} s",
+                     LP {} diff {:.1e} s",
                     s.makespan_s,
                     s.lower_bound.best_s,
                     100.0 * s.gap,
@@ -29,6 +29,7 @@ fn sequence(c: &mut Criterion) {
                     s.conflicts_resolved,
                     s.conflicts_binding,
                     search.and_then(|r| r.orientation),
+                    s.lp.as_ref().map_or("-", |lp| lp.status.as_str()),
                     s.lp.as_ref().map_or(f64::NAN, |lp| lp.max_start_diff_s),
                 );
             }

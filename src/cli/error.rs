@@ -15,6 +15,7 @@ pub enum CliError {
     },
     /// The work could not be completed: exit code 1.
     #[error("{0}")]
+    #[allow(dead_code)] // used by commands that write files
     Failed(String),
 }
 

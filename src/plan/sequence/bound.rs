@@ -1,12 +1,15 @@
 //! Lower bounds on the makespan over every assignment, order and orientation, so that a
 //! schedule can report how far from optimal it can at most be.
 //!
-//! Each hole h placed on boom k costs that boom at least w_k(h) = d_k(h) + the cheapest way
-//! to arrive there (min over the park move and the moves from every other hole k reaches).
-//! A boom's finish is at least the sum of its holes' w. Hence the makespan is at least
-//! - the largest single w over holes, min over booms (`single_hole_s`);
-//! - each boom's work on the holes only it can reach (`exclusive_s`);
-//! - half the total of min_k w_k(h) (`half_work_s`): two booms share it at best.
+//! Put hole h on boom k. It costs that boom d_k(h) plus its arrival move: from its
+//! predecessor, at least a_k(h) = min over the other holes k reaches, or from park,
+//! p_k(h) for the one hole a boom drills first. Write w_k(h) = d_k(h) + a_k(h) and
+//! v_k(h) = d_k(h) + min(a_k(h), p_k(h)). A boom's finish is at least the sum of its holes'
+//! w with one of them replaced by v. Hence the makespan is at least
+//! - the largest min_k v_k(h) over holes (`single_hole_s`);
+//! - for each boom, that sum over the holes only it can reach (`exclusive_s`);
+//! - half of Σ_h min_k w_k(h), with the two largest savings min_k v_k − min_k w_k taken
+//!   (two booms, one first hole each), shared equally at best (`half_work_s`).
 //!
 //! These hold for every sequence; the cost of conflicts is reported separately by comparing
 //! the schedule with the same orders with conflicts dropped.
@@ -28,19 +31,29 @@ pub struct LowerBound {
     pub half_work_s: f64,
 }
 
-/// w_k(h) for every boom and hole (infinite where k cannot reach h).
-pub fn min_work_s(p: &Problem) -> [Vec<f64>; BOOMS] {
+/// (w_k(h), v_k(h)) for every boom and hole (infinite where k cannot reach h).
+pub fn min_work_s(p: &Problem) -> [Vec<(f64, f64)>; BOOMS] {
     std::array::from_fn(|k| {
         (0..p.n)
             .map(|h| {
                 if !p.reaches(k, h) {
-                    return f64::INFINITY;
+                    return (f64::INFINITY, f64::INFINITY);
                 }
                 let arrive = (0..p.n)
                     .filter(|&i| i != h && p.reaches(k, i))
                     .map(|i| p.move_s[k][i * p.n + h])
-                    .fold(p.park_s[k][h], f64::min);
-                p.drill_s[k][h] + arrive
+                    .fold(f64::INFINITY, f64::min);
+                let d = p.drill_s[k][h];
+                let first = d + arrive.min(p.park_s[k][h]);
+                // A boom's only hole arrives from park.
+                (
+                    if arrive.is_finite() {
+                        d + arrive
+                    } else {
+                        first
+                    },
+                    first,
+                )
             })
             .collect()
     })
@@ -48,23 +61,36 @@ pub fn min_work_s(p: &Problem) -> [Vec<f64>; BOOMS] {
 
 /// The bounds for `p`, over the holes some boom can reach.
 pub fn lower_bound(p: &Problem) -> LowerBound {
-    let w = min_work_s(p);
-    let (mut single, mut exclusive, mut total) = (0.0f64, [0.0f64; BOOMS], 0.0);
-    for h in 0..p.n {
-        let best = w[0][h].min(w[1][h]);
-        if !best.is_finite() {
+    let wv = min_work_s(p);
+    let mut single = 0.0f64;
+    let mut total = 0.0;
+    let mut savings = Vec::new();
+    let mut exclusive = [0.0f64; BOOMS];
+    let mut exclusive_saving = [0.0f64; BOOMS];
+    for (l, r) in wv[0].iter().zip(&wv[1]) {
+        let per_boom = [*l, *r];
+        let w = l.0.min(r.0);
+        let v = l.1.min(r.1);
+        if !w.is_finite() {
             continue;
         }
-        single = single.max(best);
-        total += best;
+        single = single.max(v);
+        total += w;
+        savings.push(v - w);
         for k in 0..BOOMS {
-            if !w[1 - k][h].is_finite() {
-                exclusive[k] += w[k][h];
+            let (own, other) = (per_boom[k], per_boom[1 - k]);
+            if !other.0.is_finite() {
+                exclusive[k] += own.0;
+                exclusive_saving[k] = exclusive_saving[k].min(own.1 - own.0);
             }
         }
     }
-    let exclusive_s = exclusive[0].max(exclusive[1]);
-    let half_work_s = total / 2.0;
+    savings.sort_by(f64::total_cmp);
+    let saved: f64 = savings.iter().take(BOOMS).sum();
+    let exclusive_s = (0..BOOMS)
+        .map(|k| exclusive[k] + exclusive_saving[k])
+        .fold(0.0, f64::max);
+    let half_work_s = (total + saved) / 2.0;
     LowerBound {
         best_s: single.max(exclusive_s).max(half_work_s),
         single_hole_s: single,

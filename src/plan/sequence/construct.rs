@@ -14,9 +14,9 @@ pub fn greedy(p: &Problem) -> [Vec<usize>; BOOMS] {
         .map(|h| p.reaches(0, h) || p.reaches(1, h))
         .collect();
     let mut remaining = [0usize; BOOMS];
-    for h in 0..p.n {
+    for (h, &open) in left.iter().enumerate() {
         for (k, r) in remaining.iter_mut().enumerate() {
-            if left[h] && p.reaches(k, h) {
+            if open && p.reaches(k, h) {
                 *r += 1;
             }
         }

@@ -106,9 +106,9 @@ pub fn solve_timing_lp(
     q[t_col] = 1.0;
     let settings = DefaultSettingsBuilder::default()
         .verbose(false)
-        .tol_gap_abs(1e-10)
-        .tol_gap_rel(1e-11)
-        .tol_feas(1e-11)
+        .tol_gap_abs(1e-12)
+        .tol_gap_rel(1e-13)
+        .tol_feas(1e-13)
         .tol_ktratio(1e-9)
         .build()
         .map_err(|e| LpError(e.to_string()))?;

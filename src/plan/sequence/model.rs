@@ -134,8 +134,8 @@ impl Problem {
         let n = instance.holes.len();
         let mut drill_s = [vec![f64::INFINITY; n], vec![f64::INFINITY; n]];
         for (h, hole) in instance.holes.iter().enumerate() {
-            for k in 0..BOOMS {
-                if let Some(d) = hole.drill_s[k] {
+            for (k, given) in hole.drill_s.iter().enumerate() {
+                if let Some(d) = *given {
                     if !(d.is_finite() && d >= 0.0) {
                         return Err(InstanceError::BadDrillTime {
                             hole: h,
