@@ -1,5 +1,5 @@
 //! Assignment and sequencing on synthetic instances of 50, 100, 200 and 400 holes with 5 %
-//! conflicts among near neighbours: the time of `solve` (construction, local search,
+//! conflicts among near neighbours (and 50 and 400 holes with 30 %): the time of `solve` (construction, local search,
 //! orientation, Clarabel cross-check), and, printed once per size, the makespan against the
 //! lower bound.
 //!
@@ -12,13 +12,26 @@ fn sequence(c: &mut Criterion) {
     let settings = SearchSettings::default();
     let mut group = c.benchmark_group("sequence");
     group.sample_size(20);
-    for n in [50, 100, 200, 400] {
-        let instance = synthetic(&SyntheticSpec::new(n, 7));
+    let cases = [
+        (50, 0.05),
+        (100, 0.05),
+        (200, 0.05),
+        (400, 0.05),
+        (50, 0.3),
+        (400, 0.3),
+    ];
+    for (n, conflict_fraction) in cases {
+        let instance = synthetic(&SyntheticSpec {
+            conflict_fraction,
+            ..SyntheticSpec::new(n, 7)
+        });
+        let pct = (100.0 * conflict_fraction).round();
+        let name = format!("{n}_holes_{pct}pct_conflicts");
         match solve(&instance, &settings) {
             Ok(s) => {
                 let search = s.search.as_ref();
                 println!(
-                    "{n} holes: makespan {:.1} s, bound {:.1} s, gap {:.2} %, constructive {:.1} s, \
+                    "{name}: makespan {:.1} s, bound {:.1} s, gap {:.2} %, constructive {:.1} s, \
                      without conflicts {:.1} s, conflicts {} active / {} binding, orientation {:?}, \
                      LP {} diff {:.1e} s",
                     s.makespan_s,
@@ -33,9 +46,9 @@ fn sequence(c: &mut Criterion) {
                     s.lp.as_ref().map_or(f64::NAN, |lp| lp.max_start_diff_s),
                 );
             }
-            Err(e) => println!("{n} holes: {e}"),
+            Err(e) => println!("{name}: {e}"),
         }
-        group.bench_with_input(BenchmarkId::new("solve", n), &instance, |b, inst| {
+        group.bench_with_input(BenchmarkId::new("solve", &name), &instance, |b, inst| {
             b.iter(|| solve(inst, &settings))
         });
         let no_lp = SearchSettings {
@@ -43,7 +56,7 @@ fn sequence(c: &mut Criterion) {
             ..settings.clone()
         };
         group.bench_with_input(
-            BenchmarkId::new("solve_without_lp", n),
+            BenchmarkId::new("solve_without_lp", &name),
             &instance,
             |b, inst| b.iter(|| solve(inst, &no_lp)),
         );
