@@ -1,0 +1,100 @@
+//! Lower bounds on the makespan over every assignment, order and orientation, so that a
+//! schedule can report how far from optimal it can at most be.
+//!
+//! Put hole h on boom k. It costs that boom d_k(h) plus its arrival move: from its
+//! predecessor, at least a_k(h) = min over the other holes k reaches, or from park,
+//! p_k(h) for the one hole a boom drills first. Write w_k(h) = d_k(h) + a_k(h) and
+//! v_k(h) = d_k(h) + min(a_k(h), p_k(h)). A boom's finish is at least the sum of its holes'
+//! w with one of them replaced by v. Hence the makespan is at least
+//! - the largest min_k v_k(h) over holes (`single_hole_s`);
+//! - for each boom, that sum over the holes only it can reach (`exclusive_s`);
+//! - half of Σ_h min_k w_k(h), with the two largest savings min_k v_k − min_k w_k taken
+//!   (two booms, one first hole each), shared equally at best (`half_work_s`).
+//!
+//! These hold for every sequence; the cost of conflicts is reported separately by comparing
+//! the schedule with the same orders with conflicts dropped.
+
+use serde::{Deserialize, Serialize};
+
+use super::model::{BOOMS, Problem};
+
+/// The makespan bounds, s; `best_s` is their maximum.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct LowerBound {
+    /// The best (largest) of the bounds below.
+    pub best_s: f64,
+    /// max over holes of min over booms of w_k(h).
+    pub single_hole_s: f64,
+    /// max over booms of the work on holes only that boom reaches.
+    pub exclusive_s: f64,
+    /// Σ_h min_k w_k(h) ÷ 2.
+    pub half_work_s: f64,
+}
+
+/// (w_k(h), v_k(h)) for every boom and hole (infinite where k cannot reach h).
+pub fn min_work_s(p: &Problem) -> [Vec<(f64, f64)>; BOOMS] {
+    std::array::from_fn(|k| {
+        (0..p.n)
+            .map(|h| {
+                if !p.reaches(k, h) {
+                    return (f64::INFINITY, f64::INFINITY);
+                }
+                let arrive = (0..p.n)
+                    .filter(|&i| i != h && p.reaches(k, i))
+                    .map(|i| p.move_s[k][i * p.n + h])
+                    .fold(f64::INFINITY, f64::min);
+                let d = p.drill_s[k][h];
+                let first = d + arrive.min(p.park_s[k][h]);
+                // A boom's only hole arrives from park.
+                (
+                    if arrive.is_finite() {
+                        d + arrive
+                    } else {
+                        first
+                    },
+                    first,
+                )
+            })
+            .collect()
+    })
+}
+
+/// The bounds for `p`, over the holes some boom can reach.
+pub fn lower_bound(p: &Problem) -> LowerBound {
+    let wv = min_work_s(p);
+    let mut single = 0.0f64;
+    let mut total = 0.0;
+    let mut savings = Vec::new();
+    let mut exclusive = [0.0f64; BOOMS];
+    let mut exclusive_saving = [0.0f64; BOOMS];
+    for (l, r) in wv[0].iter().zip(&wv[1]) {
+        let per_boom = [*l, *r];
+        let w = l.0.min(r.0);
+        let v = l.1.min(r.1);
+        if !w.is_finite() {
+            continue;
+        }
+        single = single.max(v);
+        total += w;
+        savings.push(v - w);
+        for k in 0..BOOMS {
+            let (own, other) = (per_boom[k], per_boom[1 - k]);
+            if !other.0.is_finite() {
+                exclusive[k] += own.0;
+                exclusive_saving[k] = exclusive_saving[k].min(own.1 - own.0);
+            }
+        }
+    }
+    savings.sort_by(f64::total_cmp);
+    let saved: f64 = savings.iter().take(BOOMS).sum();
+    let exclusive_s = (0..BOOMS)
+        .map(|k| exclusive[k] + exclusive_saving[k])
+        .fold(0.0, f64::max);
+    let half_work_s = (total + saved) / 2.0;
+    LowerBound {
+        best_s: single.max(exclusive_s).max(half_work_s),
+        single_hole_s: single,
+        exclusive_s,
+        half_work_s,
+    }
+}
