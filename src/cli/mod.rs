@@ -6,12 +6,14 @@
 //! out of range, lasers no carriage position can satisfy).
 
 mod args;
+mod check;
 mod error;
 mod ik;
 mod inputs;
 mod locate;
 mod pattern;
 mod pattern_file;
+mod plan;
 mod reach;
 mod render;
 mod report;
@@ -31,6 +33,10 @@ struct Cli {
 enum Command {
     /// Locate the carriage in the face frame from the booms' laser alignment (Wu & Gong 2019).
     Locate(locate::LocateArgs),
+    /// Plan the round: depth compensation, joint targets, clearance, sequencing; write the plan.
+    Plan(plan::PlanArgs),
+    /// Re-verify a plan file against the rig, independently of the planner.
+    Check(check::CheckArgs),
     /// Joint targets inside the ranges for holes given in a boom's base frame (CSV).
     Ik(ik::IkArgs),
     /// Map which face points each boom can drill from the located pose (SVG and summary).
@@ -46,6 +52,8 @@ pub fn run() -> std::process::ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Locate(a) => locate::run(&a),
+        Command::Plan(a) => plan::run(&a),
+        Command::Check(a) => check::run(&a),
         Command::Ik(a) => ik::run(&a),
         Command::Reach(a) => reach::run(&a),
         Command::Pattern(a) => pattern::run(&a),

@@ -81,8 +81,11 @@ impl LoadedPattern {
 /// Reads and checks the pattern at `path`. Syntax errors are returned; check findings are
 /// kept for the caller to report.
 pub fn load(path: &Path, limits: &Limits) -> Result<LoadedPattern, CliError> {
-    let text = read_text(path)?;
-    let name = path.display().to_string();
+    load_text(read_text(path)?, path.display().to_string(), limits)
+}
+
+/// Parses and checks pattern `text` named `name`.
+pub fn load_text(text: String, name: String, limits: &Limits) -> Result<LoadedPattern, CliError> {
     let parsed = pattern::parse(&text, &name).map_err(|e| CliError::ron(&e, &text))?;
     let checked = pattern::check(&parsed.file, limits);
     Ok(LoadedPattern {

@@ -7,5 +7,12 @@
 //! LP). [`pipeline`] runs them in order, [`file`] is the plan file the rig loads, and
 //! [`check`] re-verifies a plan independently of the planner.
 
+pub mod check;
 pub mod clearance;
+pub mod collars;
 pub mod depth;
+pub mod file;
+pub mod pipeline;
+pub mod sequence;
+pub mod settings;
+pub mod targets;

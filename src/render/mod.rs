@@ -5,11 +5,13 @@
 //! No file IO: the binary writes the string.
 
 pub mod face;
+pub mod plan;
 pub mod reach;
 pub mod scene;
 pub mod svg;
 
 pub use face::{face_scene, kind_style};
+pub use plan::plan_scene;
 pub use reach::reach_scene;
 pub use scene::{Colour, Layer, LegendEntry, Mark, MarkSize, Scene, Style, Symbol};
 pub use svg::{SvgOptions, to_svg};

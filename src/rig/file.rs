@@ -17,6 +17,10 @@ pub struct RigFile {
     pub left: BoomFile,
     /// The right boom (on −Y_C).
     pub right: BoomFile,
+    /// Planning constants (depth limits, timing, clearance solids and margins); every part
+    /// has a documented default, so the section may be left out or given in part.
+    #[serde(default)]
+    pub planning: Option<crate::plan::settings::PlanningSettings>,
 }
 
 /// One boom.

@@ -182,6 +182,8 @@ pub struct Rig {
     pub left: Boom,
     /// The right boom.
     pub right: Boom,
+    /// Planning constants.
+    pub planning: crate::plan::settings::PlanningSettings,
 }
 
 /// Why a rig description is impossible.
@@ -236,6 +238,9 @@ pub enum RigError {
     /// The carriage height is not positive.
     #[error("carriage_height_mm must be positive, got {0}")]
     CarriageHeight(f64),
+    /// A planning constant is impossible.
+    #[error("planning: {0}")]
+    Planning(String),
 }
 
 impl Rig {
@@ -244,11 +249,17 @@ impl Rig {
         if !(file.carriage_height_mm.is_finite() && file.carriage_height_mm > 0.0) {
             return Err(RigError::CarriageHeight(file.carriage_height_mm));
         }
+        let planning = file.planning.clone().unwrap_or_default();
+        let bad = |e: &dyn std::fmt::Display| RigError::Planning(e.to_string());
+        planning.depth.validate().map_err(|e| bad(&e))?;
+        planning.timing.validate().map_err(|e| bad(&e))?;
+        planning.clearance.validate().map_err(|e| bad(&e))?;
         Ok(Rig {
             id: file.id.clone(),
             carriage_height: file.carriage_height_mm,
             left: boom_from_file(Side::Left, &file.left)?,
             right: boom_from_file(Side::Right, &file.right)?,
+            planning,
         })
     }
 

@@ -1,0 +1,254 @@
+//! `jumbo plan`: locate, then plan the pattern (depth, joint targets, clearance,
+//! assignment and sequencing), check the plan, and write it atomically.
+
+use std::path::PathBuf;
+
+use clap::Args;
+use jumbo::locate::{FusedOptions, Inputs, Method, RootRule, locate};
+use jumbo::plan::check::{CheckTolerances, check};
+use jumbo::plan::file::PlanFile;
+use jumbo::plan::pipeline::{PlanRequest, Planned, plan};
+use jumbo::render::{SvgOptions, plan_scene, to_svg};
+use jumbo::rig::Side;
+use nalgebra::Vector2;
+use serde_json::json;
+
+use super::error::CliError;
+use super::inputs::{SourceArgs, load};
+use super::pattern_file::{LimitArgs, load as load_pattern, load_text};
+use super::reach::PoseMethod;
+use super::write::write_atomic;
+
+/// The default pattern: the paper's roadway with a burn cut.
+const DEFAULT_PATTERN: &str = include_str!("../../patterns/paper-roadway-burn.ron");
+
+/// Arguments of `jumbo plan`.
+#[derive(Debug, Clone, Args)]
+pub struct PlanArgs {
+    #[command(flatten)]
+    pub sources: SourceArgs,
+    /// Pattern to plan (RON). Default: patterns/paper-roadway-burn.ron, embedded.
+    #[arg(long, value_name = "FILE")]
+    pub pattern: Option<PathBuf>,
+    /// How to locate the carriage.
+    #[arg(long, value_enum, default_value_t = PoseMethod::Dual)]
+    pub method: PoseMethod,
+    /// Write the plan (RON) here, atomically, after it passes `check`.
+    #[arg(short = 'o', long = "output", value_name = "PLAN.ron")]
+    pub output: Option<PathBuf>,
+    /// Draw the plan (face by boom and sequence, Gantt chart) as SVG here.
+    #[arg(long, value_name = "FILE.svg")]
+    pub svg: Option<PathBuf>,
+    /// Print one JSON object instead of the report.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the assembled depth QP and the schedule instance as JSON into this directory.
+    #[arg(long, value_name = "DIR")]
+    pub dump_problem: Option<PathBuf>,
+    #[command(flatten)]
+    pub limits: LimitArgs,
+}
+
+/// Runs `jumbo plan`.
+pub fn run(a: &PlanArgs) -> Result<(), CliError> {
+    let loaded = load(&a.sources)?;
+    let pattern_file = match &a.pattern {
+        Some(p) => load_pattern(p, &a.limits.limits())?,
+        None => load_text(
+            DEFAULT_PATTERN.to_string(),
+            "patterns/paper-roadway-burn.ron".into(),
+            &a.limits.limits(),
+        )?,
+    };
+    let pattern = pattern_file.valid()?;
+    let inputs = Inputs {
+        rig: &loaded.rig,
+        site: &loaded.site,
+        left: loaded.obs.left_readings(),
+        right: loaded.obs.right_readings(),
+        survey: None,
+    };
+    let method = match a.method {
+        PoseMethod::Dual => Method::Dual(RootRule::Agreement),
+        PoseMethod::Fused => Method::Fused(FusedOptions::default()),
+    };
+    let loc = locate(&inputs, &method).map_err(CliError::input)?;
+    let (Some(pose), Some(left_ahead)) = (loc.carriage_in_face, loc.left_ahead) else {
+        return Err(CliError::Failed("the method gave no full pose".into()));
+    };
+    // Both booms start from their laser-alignment configuration.
+    let park = Side::BOTH.map(|side| {
+        let r = if side == Side::Left {
+            inputs.left
+        } else {
+            inputs.right
+        };
+        r.and_then(|r| loaded.rig.boom(side).joints_from_readings(&r).ok())
+            .unwrap_or_else(|| loaded.rig.boom(side).reference())
+    });
+    let request = PlanRequest {
+        rig: &loaded.rig,
+        site: &loaded.site,
+        pattern,
+        carriage_in_face: pose,
+        left_ahead_mm: left_ahead,
+        method: loc.method,
+        park,
+        settings: &loaded.rig.planning,
+    };
+    let planned = plan(&request).map_err(|e| CliError::Failed(e.to_string()))?;
+    if let Some(dir) = &a.dump_problem {
+        dump(dir, &planned)?;
+    }
+    let failures = check(&planned.file, &loaded.rig, &CheckTolerances::default());
+    if let Some(first) = failures.first() {
+        let more = if failures.len() > 1 {
+            format!(" (and {} more)", failures.len() - 1)
+        } else {
+            String::new()
+        };
+        return Err(CliError::Failed(format!(
+            "the plan failed its own check, nothing written: {first}{more}"
+        )));
+    }
+    if let Some(path) = &a.output {
+        let text = jumbo::plan::file::to_ron(&planned.file)
+            .map_err(|e| CliError::Failed(format!("cannot serialise the plan: {e}")))?;
+        write_atomic(path, &text)?;
+    }
+    if let Some(path) = &a.svg {
+        let missing: Vec<(String, Vector2<f64>)> = planned
+            .file
+            .summary
+            .unreachable
+            .iter()
+            .filter_map(|u| {
+                pattern
+                    .holes
+                    .iter()
+                    .find(|h| h.id == u.id)
+                    .map(|h| (u.id.clone(), h.collar_in_face_mm))
+            })
+            .collect();
+        write_atomic(
+            path,
+            &to_svg(&plan_scene(&planned.file, &missing), &SvgOptions::default()),
+        )?;
+    }
+    if a.json {
+        println!("{}", plan_json(&planned.file));
+    } else {
+        print_report(&planned, a);
+    }
+    Ok(())
+}
+
+fn dump(dir: &std::path::Path, planned: &Planned) -> Result<(), CliError> {
+    std::fs::create_dir_all(dir)
+        .map_err(|e| CliError::Failed(format!("cannot create {}: {e}", dir.display())))?;
+    let depth = serde_json::to_string_pretty(&planned.depth_problem)
+        .map_err(|e| CliError::Failed(e.to_string()))?;
+    let schedule = serde_json::to_string_pretty(&planned.schedule_instance)
+        .map_err(|e| CliError::Failed(e.to_string()))?;
+    write_atomic(&dir.join("depth_qp.json"), &depth)?;
+    write_atomic(&dir.join("schedule.json"), &schedule)
+}
+
+/// The `--json` object of the plan issue.
+pub fn plan_json(p: &PlanFile) -> serde_json::Value {
+    let holes: Vec<_> = p
+        .holes
+        .iter()
+        .map(|h| {
+            json!({
+                "id": h.id, "kind": h.kind.name(), "boom": h.boom.name(), "order": h.order,
+                "joints": h.joints, "readings": h.readings, "collar": h.collar_mm, "direction": h.direction,
+                "length_mm": h.length_mm, "start_s": h.start_s, "end_s": h.end_s, "clearance_mm": h.clearance_mm,
+            })
+        })
+        .collect();
+    json!({
+        "pose": p.carriage_in_face,
+        "holes": holes,
+        "makespan_s": p.summary.makespan_s,
+        "lower_bound_s": p.summary.lower_bound_s,
+        "min_clearance_mm": p.summary.min_clearance_mm,
+        "unreachable": p.summary.unreachable.iter().map(|u| json!({"id": u.id, "reason": u.reason})).collect::<Vec<_>>(),
+    })
+}
+
+fn print_report(planned: &Planned, a: &PlanArgs) {
+    let p = &planned.file;
+    let s = &p.summary;
+    println!(
+        "jumbo plan: {} on rig {} (carriage by {})",
+        p.pattern, p.rig_id, p.method
+    );
+    println!(
+        "  {} holes planned, {} unreachable; makespan {:.1} s, lower bound {:.1} s (gap {:.1} %)",
+        p.holes.len(),
+        s.unreachable.len(),
+        s.makespan_s,
+        s.lower_bound_s,
+        100.0 * s.gap
+    );
+    println!(
+        "  utilisation: left {:.0} %, right {:.0} %; {} conflicting pairs kept apart; min clearance {:.0} mm",
+        100.0 * s.utilisation[0],
+        100.0 * s.utilisation[1],
+        s.conflicts_resolved,
+        s.min_clearance_mm
+    );
+    let d = &planned.depth;
+    let comp: Vec<f64> = d.holes.iter().map(|h| h.compensation_mm).collect();
+    let (lo, hi) = comp
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &c| {
+            (l.min(c), h.max(c))
+        });
+    println!(
+        "  depth: compensation {lo:.1} to {hi:.1} mm; next face flat to {:.2} mm (max |miss|), {} holes at a length limit",
+        d.flatness.max_abs_miss_mm, d.flatness.limited_holes
+    );
+    let t = &planned.times;
+    println!(
+        "  stages: depth {:.1} ms, IK {:.1} ms, clearance {:.1} ms, sequencing {:.1} ms, motion checks {:.1} ms",
+        t.depth_s * 1e3,
+        t.ik_s * 1e3,
+        t.clearance_s * 1e3,
+        t.sequence_s * 1e3,
+        t.motion_s * 1e3
+    );
+    for u in &s.unreachable {
+        println!("  unreachable {}: {}", u.id, u.reason);
+    }
+    for w in &s.motion_warnings {
+        println!("  motion warning: {w}");
+    }
+    println!(
+        "  {:>5} {:>8} {:>5} {:>4} {:>9} {:>9} {:>9} {:>9} {:>10}",
+        "hole", "kind", "boom", "no.", "start s", "end s", "length", "comp mm", "clear mm"
+    );
+    for h in &p.holes {
+        let comp = d
+            .holes
+            .iter()
+            .find(|x| x.id == h.id)
+            .map_or(f64::NAN, |x| x.compensation_mm);
+        println!(
+            "  {:>5} {:>8} {:>5} {:>4} {:>9.1} {:>9.1} {:>9.1} {:>9.1} {:>10.0}",
+            h.id,
+            h.kind.name(),
+            h.boom.name(),
+            h.order + 1,
+            h.start_s,
+            h.end_s,
+            h.length_mm,
+            comp,
+            h.clearance_mm
+        );
+    }
+    if let Some(o) = &a.output {
+        println!("  plan written to {} (checked)", o.display());
+    }
+}

@@ -1,0 +1,165 @@
+//! The plan file the rig loads, as RON: what to drill, with which boom, in what order, when,
+//! at which joint targets. User units (mm, degrees, seconds) throughout.
+
+use serde::{Deserialize, Serialize};
+
+use crate::face::Face;
+use crate::kinematics::Pose;
+use crate::pattern::HoleKind;
+use crate::rig::Side;
+use crate::site::Profile;
+
+/// The plan file's schema version; `check` refuses any other.
+pub const PLAN_SCHEMA: u32 = 1;
+
+/// A whole plan.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename = "Plan")]
+pub struct PlanFile {
+    /// Schema version ([`PLAN_SCHEMA`]).
+    pub schema: u32,
+    /// The rig's id: a plan is only valid for the rig it was made for.
+    pub rig_id: String,
+    /// The pattern's name.
+    pub pattern: String,
+    /// The positioning method that located the carriage.
+    pub method: String,
+    /// T_C^G, the carriage in the face frame, row-major 4×4, mm.
+    pub carriage_in_face: [[f64; 4]; 4],
+    /// The located face: Z_G = z_at_origin_mm + dz_dx · X_G.
+    pub face: FaceRecord,
+    /// The tunnel profile the clearance to rock was checked against.
+    pub profile: Profile,
+    /// Each boom's joints when the round starts (its laser-alignment configuration):
+    /// θ1..θ5 in degrees, d6 in mm; left then right.
+    pub park_joints: [[f64; 6]; 2],
+    /// Planned holes in the order they start.
+    pub holes: Vec<PlannedHole>,
+    /// Totals and what could not be planned.
+    pub summary: PlanSummary,
+}
+
+/// The face plane as stored.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename = "Face")]
+pub struct FaceRecord {
+    /// Z_G of the face on the centreline, mm.
+    pub z_at_origin_mm: f64,
+    /// dZ_G / dX_G.
+    pub dz_dx: f64,
+}
+
+/// One planned hole.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename = "Hole")]
+pub struct PlannedHole {
+    /// The pattern's id.
+    pub id: String,
+    /// The pattern's kind.
+    pub kind: HoleKind,
+    /// The boom that drills it.
+    pub boom: Side,
+    /// Its place in that boom's sequence, from 0.
+    pub order: usize,
+    /// Joint targets (D-H variables): θ1..θ5 in degrees, d6 in mm.
+    pub joints: [f64; 6],
+    /// The same as the sensor readings the rig's controller uses (r1..r5 deg, r6 mm).
+    pub readings: [f64; 6],
+    /// Collar on the located face, {G}, mm.
+    pub collar_mm: [f64; 3],
+    /// Unit drill direction, {G}.
+    pub direction: [f64; 3],
+    /// Compensated length, mm.
+    pub length_mm: f64,
+    /// Planned start of drilling, s from the start of the round.
+    pub start_s: f64,
+    /// Planned end of drilling (retracted), s.
+    pub end_s: f64,
+    /// Smallest clearance of this configuration to the rock, the carriage and the other
+    /// boom's configurations drilled at the same time, mm.
+    pub clearance_mm: f64,
+}
+
+/// A hole that is not in the plan, and why.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename = "Unplanned")]
+pub struct Unplanned {
+    /// The pattern's id.
+    pub id: String,
+    /// Why no boom drills it.
+    pub reason: String,
+}
+
+/// Plan totals.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename = "Summary")]
+pub struct PlanSummary {
+    /// When the last hole is finished, s.
+    pub makespan_s: f64,
+    /// A lower bound on any plan's makespan for the same holes, s.
+    pub lower_bound_s: f64,
+    /// (makespan − bound) / bound.
+    pub gap: f64,
+    /// Fraction of the makespan each boom spends drilling, left then right.
+    pub utilisation: [f64; 2],
+    /// Conflicting pairs (too close to drill at the same time) the schedule keeps apart.
+    pub conflicts_resolved: usize,
+    /// The smallest clearance of any planned configuration, mm.
+    pub min_clearance_mm: f64,
+    /// Largest |distance| of a hole bottom from the target plane (less overdrill), mm.
+    pub flatness_mm: f64,
+    /// Holes no boom can drill.
+    pub unreachable: Vec<Unplanned>,
+    /// Moves between consecutive holes that come closer than a margin (reported, not fixed).
+    pub motion_warnings: Vec<String>,
+}
+
+/// A pose as rows.
+pub fn pose_rows(p: &Pose) -> [[f64; 4]; 4] {
+    let m = p.to_homogeneous();
+    std::array::from_fn(|r| std::array::from_fn(|c| m[(r, c)]))
+}
+
+/// Rows back to a pose, if they are a rigid transform (orthonormal to 1e-6, last row 0001).
+pub fn pose_from_rows(rows: &[[f64; 4]; 4]) -> Option<Pose> {
+    let m = nalgebra::Matrix4::from_fn(|r, c| rows[r][c]);
+    let rot = m.fixed_view::<3, 3>(0, 0).into_owned();
+    let ortho = (rot.transpose() * rot - nalgebra::Matrix3::identity())
+        .abs()
+        .max();
+    let last = (m.row(3) - nalgebra::RowVector4::new(0.0, 0.0, 0.0, 1.0))
+        .abs()
+        .max();
+    if !(ortho < 1e-6 && last < 1e-12 && rot.determinant() > 0.0) {
+        return None;
+    }
+    let rotation = nalgebra::Rotation3::from_matrix(&rot);
+    let t = nalgebra::Translation3::new(m[(0, 3)], m[(1, 3)], m[(2, 3)]);
+    Some(Pose::from_parts(t, rotation))
+}
+
+impl From<&Face> for FaceRecord {
+    fn from(f: &Face) -> Self {
+        FaceRecord {
+            z_at_origin_mm: f.z_at_origin,
+            dz_dx: f.dz_dx,
+        }
+    }
+}
+
+impl From<&FaceRecord> for Face {
+    fn from(f: &FaceRecord) -> Self {
+        Face {
+            z_at_origin: f.z_at_origin_mm,
+            dz_dx: f.dz_dx,
+        }
+    }
+}
+
+/// The plan as RON text, with a header comment.
+pub fn to_ron(plan: &PlanFile) -> Result<String, ron::Error> {
+    let body = ron::ser::to_string_pretty(plan, ron::ser::PrettyConfig::default())?;
+    Ok(format!(
+        "// jumbo plan, schema {PLAN_SCHEMA}: joints are D-H variables (θ1..θ5 deg, d6 mm), readings\n// r1..r6 as the rig's sensors count them, lengths mm, times s. Verify with `jumbo check`.\n{body}\n"
+    ))
+}

@@ -1,0 +1,43 @@
+//! The planning constants of a rig, as the rig file's optional `planning` section spells
+//! them: depth limits, timing, clearance solids and margins, IK margins and search effort.
+//! Every part has a documented default, so the paper's rig file needs no `planning` section.
+
+use serde::{Deserialize, Serialize};
+
+use super::clearance::ClearanceGeometry;
+use super::depth::DepthSettings;
+use super::sequence::{SearchSettings, TimingSettings};
+
+/// All planning constants.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default, rename = "Planning")]
+pub struct PlanningSettings {
+    /// Depth compensation: overdrill, rod and feed limits, weights.
+    pub depth: DepthSettings,
+    /// Drill and move times.
+    pub timing: TimingSettings,
+    /// Boom, feed and carriage solids, and the clearance margins.
+    pub clearance: ClearanceGeometry,
+    /// Margin kept from every revolute joint limit when solving joint targets, degrees.
+    pub ik_margin_deg: f64,
+    /// Margin kept from the feed's limits, mm.
+    pub ik_margin_mm: f64,
+    /// Largest travel of any boom point between two checked samples of a move, mm.
+    pub motion_step_mm: f64,
+    /// Effort of the assignment and sequencing search.
+    pub search: SearchSettings,
+}
+
+impl Default for PlanningSettings {
+    fn default() -> Self {
+        PlanningSettings {
+            depth: DepthSettings::default(),
+            timing: TimingSettings::default(),
+            clearance: ClearanceGeometry::paper(),
+            ik_margin_deg: 0.5,
+            ik_margin_mm: 5.0,
+            motion_step_mm: super::clearance::DEFAULT_MOTION_STEP_MM,
+            search: SearchSettings::default(),
+        }
+    }
+}
