@@ -193,6 +193,11 @@ fn print_report(planned: &Planned, a: &PlanArgs) {
         100.0 * s.gap
     );
     println!(
+        "  the same orders without the conflicts would take {:.1} s: keeping close configurations apart costs {:.1} s",
+        planned.schedule.without_conflicts_s,
+        s.makespan_s - planned.schedule.without_conflicts_s
+    );
+    println!(
         "  utilisation: left {:.0} %, right {:.0} %; {} conflicting pairs kept apart; min clearance {:.0} mm",
         100.0 * s.utilisation[0],
         100.0 * s.utilisation[1],

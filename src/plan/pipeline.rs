@@ -4,6 +4,12 @@
 //! (hole, boom) → static clearance (rock, carriage) and boom-to-boom conflicts (parry3d) →
 //! assignment and sequencing (search around a Clarabel timing LP) → motion checks → the plan
 //! file. Every stage's input problem is kept so that the binary can dump it for replay.
+//!
+//! What is guaranteed: every drilling configuration clears rock and carriage, and no two
+//! configurations drilled at the same time come closer than the boom-to-boom margin. Moves
+//! between holes are checked by dense joint-space sampling, but a clashing move is reported
+//! in the plan's `motion_warnings`, not yet resolved by the sequencer (whose conflicts are
+//! between drilling intervals only).
 
 use std::time::Instant;
 
@@ -21,7 +27,7 @@ use super::sequence::{
     BoomMoves, Conflict, HoleTimes, Instance, Schedule, ScheduleError, TimingError, solve,
 };
 use super::settings::PlanningSettings;
-use super::targets::{Target, joint_targets};
+use super::targets::{Target, alternative_preferences, hole_task, joint_targets, solve_target};
 use crate::face::Face;
 use crate::ik::IkOptions;
 use crate::kinematics::Pose;
@@ -170,7 +176,7 @@ pub fn plan(req: &PlanRequest) -> Result<Planned, PlanError> {
         &face_plane(&face),
         &req.carriage_in_face,
     )?;
-    let posed = static_clearance(&model, &mut targets)?;
+    let posed = static_clearance(&model, req, &holes, &ik, &mut targets)?;
     let (conflicts, pair_mm) = conflicts(&model, &posed);
     times.clearance_s = t.elapsed().as_secs_f64();
 
@@ -179,9 +185,12 @@ pub fn plan(req: &PlanRequest) -> Result<Planned, PlanError> {
     let schedule = solve(&instance, &s.search)?;
     times.sequence_s = t.elapsed().as_secs_f64();
 
+    // Moves are checked, and clashes reported; the sequencer keeps only the drilling
+    // configurations apart (see the module docs).
     let t = Instant::now();
-    let warnings = motion_warnings(&model, req, &schedule, &targets, s.motion_step_mm)?;
+    let clashes = motion_clashes(&model, req, &schedule, &targets, s.motion_step_mm)?;
     times.motion_s = t.elapsed().as_secs_f64();
+    let warnings = clashes.into_iter().map(|c| c.text).collect();
 
     let file = plan_file(
         req, &face, &holes, &depth, &targets, &posed, &pair_mm, &schedule, warnings,
@@ -199,14 +208,20 @@ pub fn plan(req: &PlanRequest) -> Result<Planned, PlanError> {
 /// A posed configuration and its clearance to rock and carriage, per (hole, boom).
 type Posed = Vec<[Option<(PosedBoom, f64)>; 2]>;
 
-/// Poses every reachable (hole, boom) pair; a pair too close to rock or carriage becomes
-/// unreachable with the clearance as its reason.
+/// Poses every reachable (hole, boom) pair. A configuration too close to rock or carriage
+/// is re-solved with the feed turned to other sides of the hole
+/// ([`alternative_preferences`]); if none clears, the pair becomes unreachable with the
+/// clearance as its reason.
 fn static_clearance(
     model: &ClearanceModel,
+    req: &PlanRequest,
+    holes: &[PlacedHole],
+    ik: &IkOptions,
     targets: &mut [[Target; 2]],
 ) -> Result<Posed, PlanError> {
     let mut posed = Vec::with_capacity(targets.len());
-    for pair in targets.iter_mut() {
+    let alternatives = Side::BOTH.map(|side| alternative_preferences(req.rig, side));
+    for (h, pair) in targets.iter_mut().enumerate() {
         let mut row: [Option<(PosedBoom, f64)>; 2] = [None, None];
         for (k, side) in Side::BOTH.into_iter().enumerate() {
             let Ok(q) = pair[k] else { continue };
@@ -214,8 +229,26 @@ fn static_clearance(
             let c = model.worst(&p, None);
             if c.is_clear() {
                 row[k] = Some((p, c.distance_mm));
-            } else {
-                pair[k] = Err(format!("{side} boom: too close, {c}"));
+                continue;
+            }
+            let task = hole_task(req.rig, &req.carriage_in_face, &holes[h], side);
+            let mut found = None;
+            for pref in &alternatives[k] {
+                if let Ok(q2) = solve_target(req.rig, side, &task, Some(pref), ik) {
+                    let p2 = model.pose(side, &q2)?;
+                    let c2 = model.worst(&p2, None);
+                    if c2.is_clear() {
+                        found = Some((q2, p2, c2.distance_mm));
+                        break;
+                    }
+                }
+            }
+            match found {
+                Some((q2, p2, d)) => {
+                    pair[k] = Ok(q2);
+                    row[k] = Some((p2, d));
+                }
+                None => pair[k] = Err(format!("{side} boom: too close, {c}")),
             }
         }
         posed.push(row);
@@ -307,49 +340,66 @@ fn instance(
     })
 }
 
+/// A move that comes closer than a margin.
+struct MotionClash {
+    /// The message for the plan.
+    text: String,
+}
+
 /// Moves between consecutive holes (and from the start) checked against rock, carriage and
-/// the other boom's configurations drilled meanwhile; clashes are reported, not fixed.
-fn motion_warnings(
+/// the other boom's configurations drilled meanwhile.
+fn motion_clashes(
     model: &ClearanceModel,
     req: &PlanRequest,
     schedule: &Schedule,
     targets: &[[Target; 2]],
     step_mm: f64,
-) -> Result<Vec<String>, PlanError> {
-    let mut warnings = Vec::new();
+) -> Result<Vec<MotionClash>, PlanError> {
+    let mut clashes = Vec::new();
     for (k, side) in Side::BOTH.into_iter().enumerate() {
         let mut mine: Vec<_> = schedule.holes.iter().filter(|h| h.boom == side).collect();
         mine.sort_by_key(|h| h.order);
         let mut from = req.park[k];
         let mut from_end = 0.0;
-        let mut from_id = "start".to_string();
+        let mut from_hole: Option<usize> = None;
         for h in mine {
             let Ok(to) = targets[h.hole][k] else { continue };
-            // The other boom's holes whose drilling overlaps this move.
-            let others: Vec<_> = schedule
+            let name =
+                |o: Option<usize>| o.map_or("start".to_string(), |i| schedule_id(schedule, i));
+            // Rock and carriage first, then each of the other boom's holes drilled meanwhile.
+            let mut checks: Vec<(Option<usize>, Option<PosedBoom>)> = vec![(None, None)];
+            for o in schedule
                 .holes
                 .iter()
                 .filter(|o| o.boom != side && o.start_s < h.start_s && o.end_s > from_end)
-                .filter_map(|o| targets[o.hole][1 - k].as_ref().ok())
-                .collect();
-            let mut checks: Vec<Option<PosedBoom>> = vec![None];
-            for q in others {
-                checks.push(Some(model.pose(side.other(), q)?));
+            {
+                if let Ok(q) = &targets[o.hole][1 - k] {
+                    checks.push((Some(o.hole), Some(model.pose(side.other(), q)?)));
+                }
             }
-            for other in &checks {
-                let m = model.motion(side, &from, &to, other.as_ref(), step_mm)?;
+            for (_, posed) in &checks {
+                let m = model.motion(side, &from, &to, posed.as_ref(), step_mm)?;
                 if !m.is_clear() {
                     let c = m.clash.map_or(m.worst.1, |c| c.1);
-                    warnings.push(format!("{side} boom moving {from_id} -> {}: {c}", h.id));
+                    let text = format!("{side} boom moving {} -> {}: {c}", name(from_hole), h.id);
+                    clashes.push(MotionClash { text });
                     break;
                 }
             }
             from = to;
             from_end = h.end_s;
-            from_id = h.id.clone();
+            from_hole = Some(h.hole);
         }
     }
-    Ok(warnings)
+    Ok(clashes)
+}
+
+fn schedule_id(schedule: &Schedule, hole: usize) -> String {
+    schedule
+        .holes
+        .iter()
+        .find(|h| h.hole == hole)
+        .map_or_else(|| format!("#{hole}"), |h| h.id.clone())
 }
 
 #[allow(clippy::too_many_arguments)]

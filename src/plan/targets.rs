@@ -12,6 +12,35 @@ use crate::rig::{JointVector, Rig, Side};
 /// The joints of one (hole, boom) pair, or why there are none.
 pub type Target = Result<JointVector, String>;
 
+/// The hole task of `hole` in the base frame of `side`'s boom.
+pub fn hole_task(rig: &Rig, carriage_in_face: &Pose, hole: &PlacedHole, side: Side) -> Task {
+    let boom = rig.boom(side);
+    let face_in_base = (carriage_in_face * Translation3::from(boom.base_in_carriage)).inverse();
+    let collar = face_in_base * Point3::from(hole.collar_in_face_mm);
+    Task::hole(
+        collar.coords,
+        face_in_base.rotation * hole.direction_in_face,
+    )
+}
+
+/// Joints for `task` on `side`'s boom, preferring `preferred` (the reference position when
+/// `None`).
+pub fn solve_target(
+    rig: &Rig,
+    side: Side,
+    task: &Task,
+    preferred: Option<&JointVector>,
+    opts: &IkOptions,
+) -> Target {
+    let boom = rig.boom(side);
+    let out = solve(boom, task, preferred, opts);
+    if out.solved {
+        Ok(out.joints)
+    } else {
+        Err(format!("{side} boom: {}", diagnose(boom, task, &out, opts)))
+    }
+}
+
 /// Targets for `holes` on both booms (`[left, right]` per hole).
 pub fn joint_targets(
     rig: &Rig,
@@ -19,29 +48,34 @@ pub fn joint_targets(
     holes: &[PlacedHole],
     opts: &IkOptions,
 ) -> Vec<[Target; 2]> {
-    let frames = Side::BOTH.map(|side| {
-        let boom = rig.boom(side);
-        (carriage_in_face * Translation3::from(boom.base_in_carriage)).inverse()
-    });
     holes
         .iter()
         .map(|h| {
             Side::BOTH.map(|side| {
-                let boom = rig.boom(side);
-                let face_in_base = &frames[usize::from(side == Side::Right)];
-                let collar = face_in_base * Point3::from(h.collar_in_face_mm);
-                let dir = face_in_base.rotation * h.direction_in_face;
-                let task = Task::hole(collar.coords, dir);
-                let out = solve(boom, &task, None, opts);
-                if out.solved {
-                    Ok(out.joints)
-                } else {
-                    Err(format!(
-                        "{side} boom: {}",
-                        diagnose(boom, &task, &out, opts)
-                    ))
-                }
+                solve_target(
+                    rig,
+                    side,
+                    &hole_task(rig, carriage_in_face, h, side),
+                    None,
+                    opts,
+                )
             })
+        })
+        .collect()
+}
+
+/// Other preferred configurations to try when the nearest-to-reference solution is too close
+/// to the rock or the carriage: the reference with the boom rotation θ3 at 10, 30, 50, 70 and
+/// 90 % of its range, which turns the feed to another side of the hole.
+pub fn alternative_preferences(rig: &Rig, side: Side) -> Vec<JointVector> {
+    let boom = rig.boom(side);
+    let j = &boom.joints[2];
+    [0.1, 0.3, 0.5, 0.7, 0.9]
+        .iter()
+        .map(|f| {
+            let mut q = boom.reference();
+            q[2] = j.min + f * j.span();
+            q
         })
         .collect()
 }

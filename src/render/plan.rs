@@ -71,12 +71,12 @@ pub fn plan_scene(plan: &PlanFile, unreachable_at: &[(String, Vector2<f64>)]) ->
         .collect();
     let legend = vec![
         LegendEntry {
-            label: "left boom (L + sequence no.)".into(),
+            label: "left boom, L1 L2 ...".into(),
             symbol: Symbol::Circle,
             style: filled(LEFT),
         },
         LegendEntry {
-            label: "right boom (R + sequence no.)".into(),
+            label: "right boom, R1 R2 ...".into(),
             symbol: Symbol::Circle,
             style: filled(RIGHT),
         },

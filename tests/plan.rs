@@ -1,0 +1,239 @@
+//! `jumbo plan` and `jumbo check` through the real binary: the default pattern end to end,
+//! the plan file, replayable problem dumps, and `check` rejecting corrupted plans.
+
+use assert_cmd::Command;
+use jumbo::plan::file::PlanFile;
+use serde_json::Value;
+
+fn jumbo(args: &[&str]) -> std::process::Output {
+    Command::cargo_bin("jumbo")
+        .unwrap()
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// Plans the default pattern into `dir`, returns (plan path, JSON output).
+fn default_plan(dir: &tempfile::TempDir) -> (String, Value) {
+    let plan = dir.path().join("plan.ron").display().to_string();
+    let dump = dir.path().join("dump").display().to_string();
+    let out = jumbo(&["plan", "-o", &plan, "--json", "--dump-problem", &dump]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    (plan, serde_json::from_slice(&out.stdout).unwrap())
+}
+
+fn read_plan(path: &str) -> PlanFile {
+    jumbo::ron_text::parse(&std::fs::read_to_string(path).unwrap(), path).unwrap()
+}
+
+fn write_plan(dir: &tempfile::TempDir, name: &str, plan: &PlanFile) -> String {
+    let p = dir.path().join(name);
+    std::fs::write(&p, jumbo::plan::file::to_ron(plan).unwrap()).unwrap();
+    p.display().to_string()
+}
+
+#[test]
+fn default_pattern_every_hole_planned_or_unreachable_with_a_reason_and_check_passes() {
+    let dir = tempfile::tempdir().unwrap();
+    let (plan_path, v) = default_plan(&dir);
+    let pattern =
+        jumbo::pattern::parse(include_str!("../patterns/paper-roadway-burn.ron"), "p").unwrap();
+    let ids: Vec<String> = pattern.file.holes.iter().map(|h| h.id.clone()).collect();
+    let planned: Vec<&str> = v["holes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|h| h["id"].as_str().unwrap())
+        .collect();
+    let unreachable = v["unreachable"].as_array().unwrap();
+    for u in unreachable {
+        assert!(!u["reason"].as_str().unwrap().is_empty());
+    }
+    let mut all: Vec<String> = planned
+        .iter()
+        .map(|s| s.to_string())
+        .chain(
+            unreachable
+                .iter()
+                .map(|u| u["id"].as_str().unwrap().to_string()),
+        )
+        .collect();
+    all.sort();
+    let mut want = ids.clone();
+    want.sort();
+    assert_eq!(all, want, "every hole exactly once, planned or unreachable");
+    assert!(planned.len() >= 15, "only {} holes planned", planned.len());
+    for key in [
+        "pose",
+        "holes",
+        "makespan_s",
+        "lower_bound_s",
+        "min_clearance_mm",
+        "unreachable",
+    ] {
+        assert!(v.get(key).is_some(), "{key}");
+    }
+    let h = &v["holes"][0];
+    for key in [
+        "id",
+        "kind",
+        "boom",
+        "order",
+        "joints",
+        "readings",
+        "collar",
+        "direction",
+        "length_mm",
+        "start_s",
+        "end_s",
+        "clearance_mm",
+    ] {
+        assert!(h.get(key).is_some(), "hole key {key}");
+    }
+    assert!(
+        v["min_clearance_mm"].as_f64().unwrap() >= 300.0,
+        "boom-to-boom margin held"
+    );
+    assert!(v["makespan_s"].as_f64().unwrap() >= v["lower_bound_s"].as_f64().unwrap());
+    let out = jumbo(&["check", &plan_path]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(String::from_utf8_lossy(&out.stdout).contains("plan OK"));
+}
+
+#[test]
+fn right_side_holes_are_drilled_deeper_because_the_left_face_is_ahead() {
+    let dir = tempfile::tempdir().unwrap();
+    let (plan_path, _) = default_plan(&dir);
+    let plan = read_plan(&plan_path);
+    // Parallel stoping holes: compare a left-side and a right-side one.
+    let stoping: Vec<_> = plan
+        .holes
+        .iter()
+        .filter(|h| format!("{:?}", h.kind) == "Stoping" && h.direction[2] > 0.9999)
+        .collect();
+    let left = stoping
+        .iter()
+        .max_by(|a, b| a.collar_mm[0].total_cmp(&b.collar_mm[0]))
+        .unwrap();
+    let right = stoping
+        .iter()
+        .min_by(|a, b| a.collar_mm[0].total_cmp(&b.collar_mm[0]))
+        .unwrap();
+    assert!(left.collar_mm[0] > 0.0 && right.collar_mm[0] < 0.0);
+    // The face is 105.9 mm further ahead at the left laser; bottoms end on one plane.
+    let slope = 105.94 / (1645.0 + 1580.0);
+    let expected = slope * (left.collar_mm[0] - right.collar_mm[0]);
+    assert!(
+        (right.length_mm - left.length_mm - expected).abs() < 1.0,
+        "{} vs {} (expected +{expected:.1})",
+        right.length_mm,
+        left.length_mm
+    );
+}
+
+#[test]
+fn dumped_problems_replay_to_the_same_answer() {
+    let dir = tempfile::tempdir().unwrap();
+    let (plan_path, _) = default_plan(&dir);
+    let plan = read_plan(&plan_path);
+    let depth: jumbo::plan::depth::DepthProblem = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("dump/depth_qp.json")).unwrap(),
+    )
+    .unwrap();
+    match jumbo::plan::depth::solve_problem(&depth).unwrap() {
+        jumbo::plan::depth::QpOutcome::Solved(s) => assert_eq!(s.lengths_mm.len(), 42),
+        other => panic!("{other:?}"),
+    }
+    let instance: jumbo::plan::sequence::Instance = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("dump/schedule.json")).unwrap(),
+    )
+    .unwrap();
+    let schedule =
+        jumbo::plan::sequence::solve(&instance, &jumbo::plan::sequence::SearchSettings::default())
+            .unwrap();
+    assert!((schedule.makespan_s - plan.summary.makespan_s).abs() < 1e-6);
+}
+
+fn check_fails_with(dir: &tempfile::TempDir, plan: &PlanFile, want: &str) -> String {
+    let path = write_plan(dir, "bad.ron", plan);
+    let out = jumbo(&["check", &path]);
+    assert_eq!(out.status.code(), Some(1), "check should fail");
+    let err = String::from_utf8_lossy(&out.stderr).to_string();
+    assert!(err.contains(want), "wanted '{want}' in:\n{err}");
+    err
+}
+
+#[test]
+fn check_rejects_a_joint_out_of_range() {
+    let dir = tempfile::tempdir().unwrap();
+    let (path, _) = default_plan(&dir);
+    let mut plan = read_plan(&path);
+    let id = plan.holes[0].id.clone();
+    plan.holes[0].joints[1] = 120.0; // θ2 range is (35, 106)
+    check_fails_with(
+        &dir,
+        &plan,
+        &format!("hole {id}: joint theta2 = 120.000 deg is outside its range"),
+    );
+}
+
+#[test]
+fn check_rejects_a_collar_moved_50_mm() {
+    let dir = tempfile::tempdir().unwrap();
+    let (path, _) = default_plan(&dir);
+    let mut plan = read_plan(&path);
+    let id = plan.holes[3].id.clone();
+    plan.holes[3].collar_mm[1] += 50.0;
+    check_fails_with(
+        &dir,
+        &plan,
+        &format!("hole {id}: forward kinematics puts the bit 50.00 mm from the collar"),
+    );
+}
+
+#[test]
+fn check_rejects_two_conflicting_holes_overlapped_in_time() {
+    let dir = tempfile::tempdir().unwrap();
+    let (path, _) = default_plan(&dir);
+    let mut plan = read_plan(&path);
+    let instance: jumbo::plan::sequence::Instance = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("dump/schedule.json")).unwrap(),
+    )
+    .unwrap();
+    // A conflicting pair that the plan drills on the two booms.
+    let id = |i: usize| instance.holes[i].id.clone();
+    let pos = |id: &str, boom: jumbo::rig::Side| {
+        plan.holes.iter().position(|h| h.id == id && h.boom == boom)
+    };
+    let (a, b) = instance
+        .conflicts
+        .iter()
+        .find_map(|c| {
+            Some((
+                pos(&id(c.left), jumbo::rig::Side::Left)?,
+                pos(&id(c.right), jumbo::rig::Side::Right)?,
+            ))
+        })
+        .expect("a conflicting pair drilled on the two booms");
+    let (start, end) = (plan.holes[a].start_s, plan.holes[a].end_s);
+    plan.holes[b].start_s = start;
+    plan.holes[b].end_s = start + (plan.holes[b].end_s - plan.holes[b].start_s).min(end - start);
+    let a_id = plan.holes[a].id.clone();
+    let b_id = plan.holes[b].id.clone();
+    let err = check_fails_with(&dir, &plan, "drilled at the same time as");
+    assert!(err.contains(&a_id) && err.contains(&b_id), "{err}");
+}
+
+#[test]
+fn plan_with_a_missing_pattern_is_bad_input() {
+    let out = jumbo(&["plan", "--pattern", "/nonexistent.ron"]);
+    assert_eq!(out.status.code(), Some(2));
+}
