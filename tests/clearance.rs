@@ -80,7 +80,16 @@ fn aligned_paper_booms_are_clear_of_each_other_rock_and_carriage() {
     let r = m.pose(Side::Right, &s.right).unwrap();
     let bb = m.boom_to_boom(&l, &r);
     assert!(bb.is_clear(), "{bb}");
-    assert_eq!(bb.margin_mm, 300.0);
+    // The least slack is the arms' (386 mm against their 50 mm margin); every other pair is
+    // held to 300 mm.
+    let arm = |n: &str| n.ends_with("boom arm");
+    let names = (bb.a.to_string(), bb.b.to_string());
+    let want = if arm(&names.0) && arm(&names.1) {
+        50.0
+    } else {
+        300.0
+    };
+    assert_eq!(bb.margin_mm, want, "{bb}");
     for boom in [&l, &r] {
         let rock = m.boom_to_rock(boom);
         let body = m.boom_to_carriage(boom);

@@ -94,9 +94,11 @@ fn default_pattern_every_hole_planned_or_unreachable_with_a_reason_and_check_pas
     ] {
         assert!(h.get(key).is_some(), "hole key {key}");
     }
+    // Arms may come to 50 mm of each other, everything else to 300 mm; `check` below verifies
+    // each pair against its own margin.
     assert!(
-        v["min_clearance_mm"].as_f64().unwrap() >= 300.0,
-        "boom-to-boom margin held"
+        v["min_clearance_mm"].as_f64().unwrap() >= 50.0,
+        "margins held"
     );
     assert!(v["makespan_s"].as_f64().unwrap() >= v["lower_bound_s"].as_f64().unwrap());
     let out = jumbo(&["check", &plan_path]);

@@ -14,6 +14,7 @@ mod locate;
 mod pattern;
 mod pattern_file;
 mod plan;
+mod pose;
 mod reach;
 mod render;
 mod report;

@@ -4,7 +4,6 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use jumbo::locate::{FusedOptions, Inputs, Method, RootRule, locate};
 use jumbo::plan::check::{CheckTolerances, check};
 use jumbo::plan::file::PlanFile;
 use jumbo::plan::pipeline::{PlanRequest, Planned, plan};
@@ -16,7 +15,7 @@ use serde_json::json;
 use super::error::CliError;
 use super::inputs::{SourceArgs, load};
 use super::pattern_file::{LimitArgs, load as load_pattern, load_text};
-use super::reach::PoseMethod;
+use super::pose::{PoseMethod, inputs, locate_pose};
 use super::write::write_atomic;
 
 /// The default pattern: the paper's roadway with a burn cut.
@@ -61,21 +60,8 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
         )?,
     };
     let pattern = pattern_file.valid()?;
-    let inputs = Inputs {
-        rig: &loaded.rig,
-        site: &loaded.site,
-        left: loaded.obs.left_readings(),
-        right: loaded.obs.right_readings(),
-        survey: None,
-    };
-    let method = match a.method {
-        PoseMethod::Dual => Method::Dual(RootRule::Agreement),
-        PoseMethod::Fused => Method::Fused(FusedOptions::default()),
-    };
-    let loc = locate(&inputs, &method).map_err(CliError::input)?;
-    let (Some(pose), Some(left_ahead)) = (loc.carriage_in_face, loc.left_ahead) else {
-        return Err(CliError::Failed("the method gave no full pose".into()));
-    };
+    let located = locate_pose(&loaded, a.method)?;
+    let inputs = inputs(&loaded);
     // Both booms start from their laser-alignment configuration.
     let park = Side::BOTH.map(|side| {
         let r = if side == Side::Left {
@@ -90,9 +76,9 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
         rig: &loaded.rig,
         site: &loaded.site,
         pattern,
-        carriage_in_face: pose,
-        left_ahead_mm: left_ahead,
-        method: loc.method,
+        carriage_in_face: located.carriage_in_face,
+        left_ahead_mm: located.left_ahead_mm,
+        method: located.location.method,
         park,
         settings: &loaded.rig.planning,
     };

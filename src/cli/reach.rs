@@ -3,9 +3,8 @@
 
 use std::path::PathBuf;
 
-use clap::{Args, ValueEnum};
+use clap::Args;
 use jumbo::face::Face;
-use jumbo::locate::{FusedOptions, Inputs, Method, RootRule, locate};
 use jumbo::reach::{DirectionPolicy, ReachOptions, reach_map};
 use jumbo::render::{SvgOptions, reach_scene, to_svg};
 use jumbo::rig::Side;
@@ -13,16 +12,8 @@ use jumbo::rig::Side;
 use super::args;
 use super::error::CliError;
 use super::inputs::{SourceArgs, load};
+use super::pose::{PoseMethod, locate_pose};
 use super::write::write_atomic;
-
-/// Positioning methods that give a full pose and the face offset.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum PoseMethod {
-    /// The paper's dual-boom triangle.
-    Dual,
-    /// The ten-condition least-squares fit.
-    Fused,
-}
 
 /// Arguments of `jumbo reach`.
 #[derive(Debug, Clone, Args)]
@@ -66,21 +57,12 @@ fn parse_policy(text: &str) -> Result<DirectionPolicy, String> {
 /// Runs `jumbo reach`.
 pub fn run(a: &ReachArgs) -> Result<(), CliError> {
     let loaded = load(&a.sources)?;
-    let inputs = Inputs {
-        rig: &loaded.rig,
-        site: &loaded.site,
-        left: loaded.obs.left_readings(),
-        right: loaded.obs.right_readings(),
-        survey: None,
-    };
-    let method = match a.method {
-        PoseMethod::Dual => Method::Dual(RootRule::Agreement),
-        PoseMethod::Fused => Method::Fused(FusedOptions::default()),
-    };
-    let loc = locate(&inputs, &method).map_err(CliError::input)?;
-    let (Some(pose), Some(left_ahead)) = (loc.carriage_in_face, loc.left_ahead) else {
-        return Err(CliError::Failed("the method gave no full pose".into()));
-    };
+    let located = locate_pose(&loaded, a.method)?;
+    let (loc, pose, left_ahead) = (
+        &located.location,
+        located.carriage_in_face,
+        located.left_ahead_mm,
+    );
     let site = &loaded.site;
     let face = Face::through_lasers(site.laser_left, site.laser_right, left_ahead);
     let opts = ReachOptions {

@@ -63,11 +63,9 @@ pub fn nearest_boundary(profile: &Profile, p: Vector2<f64>) -> BoundaryPoint {
             height_mm,
             wall_mm,
         } => {
-            // The arch circle (same construction as the site profile): chord = width,
-            // rise = height − wall.
-            let rise = height_mm - wall_mm;
-            let r = (width_mm * width_mm / 4.0 + rise * rise) / (2.0 * rise);
-            let centre = Vector2::new(0.0, wall_mm + rise - r);
+            // The site profile's arch circle: chord = width, rise = height − wall.
+            let (centre_y, r) = profile.arch_circle().unwrap_or((wall_mm, width_mm / 2.0));
+            let centre = Vector2::new(0.0, centre_y);
             let v = p - centre;
             let spring_y = wall_mm;
             let q = if v.norm() > 1e-9 {

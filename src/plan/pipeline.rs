@@ -27,7 +27,9 @@ use super::sequence::{
     BoomMoves, Conflict, HoleTimes, Instance, Schedule, ScheduleError, TimingError, solve,
 };
 use super::settings::PlanningSettings;
-use super::targets::{Target, alternative_preferences, hole_task, joint_targets, solve_target};
+use super::targets::{
+    Target, alternative_preferences, hole_task, joint_targets, needs_diagnosis, solve_target,
+};
 use crate::face::Face;
 use crate::ik::IkOptions;
 use crate::kinematics::Pose;
@@ -249,6 +251,20 @@ fn static_clearance(
                     row[k] = Some((p2, d));
                 }
                 None => pair[k] = Err(format!("{side} boom: too close, {c}")),
+            }
+        }
+        // If neither boom can drill the hole now, explain the one that was not diagnosed.
+        if pair.iter().all(|t| t.is_err()) {
+            for (k, side) in Side::BOTH.into_iter().enumerate() {
+                if needs_diagnosis(&pair[k]) {
+                    pair[k] = solve_target(
+                        req.rig,
+                        side,
+                        &hole_task(req.rig, &req.carriage_in_face, &holes[h], side),
+                        None,
+                        ik,
+                    );
+                }
             }
         }
         posed.push(row);

@@ -41,7 +41,17 @@ pub fn solve_target(
     }
 }
 
-/// Targets for `holes` on both booms (`[left, right]` per hole).
+/// Why a boom's target was not diagnosed: the other boom reaches the hole, so the costly
+/// blocking-joint diagnosis is skipped (see [`needs_diagnosis`]).
+pub const NOT_DIAGNOSED: &str = "out of reach (not diagnosed: the other boom reaches it)";
+
+/// Whether `t` is a failure whose reason was skipped because the other boom reached the hole.
+pub fn needs_diagnosis(t: &Target) -> bool {
+    matches!(t, Err(r) if r.ends_with(NOT_DIAGNOSED))
+}
+
+/// Targets for `holes` on both booms (`[left, right]` per hole). The blocking joint is
+/// diagnosed only for holes neither boom reaches: for the others the reason is never shown.
 pub fn joint_targets(
     rig: &Rig,
     carriage_in_face: &Pose,
@@ -51,14 +61,27 @@ pub fn joint_targets(
     holes
         .iter()
         .map(|h| {
-            Side::BOTH.map(|side| {
-                solve_target(
-                    rig,
-                    side,
-                    &hole_task(rig, carriage_in_face, h, side),
+            let tasks = Side::BOTH.map(|side| hole_task(rig, carriage_in_face, h, side));
+            let outs = Side::BOTH.map(|side| {
+                solve(
+                    rig.boom(side),
+                    &tasks[usize::from(side == Side::Right)],
                     None,
                     opts,
                 )
+            });
+            let any = outs.iter().any(|o| o.solved);
+            Side::BOTH.map(|side| {
+                let k = usize::from(side == Side::Right);
+                let boom = rig.boom(side);
+                match (&outs[k], any) {
+                    (o, _) if o.solved => Ok(o.joints),
+                    (_, true) => Err(format!("{side} boom: {NOT_DIAGNOSED}")),
+                    (o, false) => Err(format!(
+                        "{side} boom: {}",
+                        diagnose(boom, &tasks[k], o, opts)
+                    )),
+                }
             })
         })
         .collect()

@@ -42,18 +42,9 @@ impl DirectionPolicy {
 /// Outward unit direction in the face plane at `p`: radially away from the profile's
 /// centre (the arch's circle centre; mid-height for a rectangle).
 fn outward(profile: &Profile, p: Vector2<f64>) -> Vector2<f64> {
-    let centre_y = match *profile {
-        Profile::Arch {
-            width_mm,
-            height_mm,
-            wall_mm,
-        } => {
-            let rise = height_mm - wall_mm;
-            let r = (width_mm * width_mm / 4.0 + rise * rise) / (2.0 * rise);
-            wall_mm + rise - r
-        }
-        Profile::Rect { height_mm, .. } => height_mm / 2.0,
-    };
+    let centre_y = profile
+        .arch_circle()
+        .map_or(profile.height() / 2.0, |(y, _)| y);
     let v = Vector2::new(p.x, p.y - centre_y);
     if v.norm() < 1e-9 {
         Vector2::new(0.0, 1.0)

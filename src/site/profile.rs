@@ -73,6 +73,21 @@ impl Profile {
         Ok(())
     }
 
+    /// The arch's circle, (centre height above the floor, radius) in mm, for an arch profile.
+    pub fn arch_circle(&self) -> Option<(f64, f64)> {
+        match *self {
+            Profile::Arch {
+                width_mm,
+                height_mm,
+                wall_mm,
+            } => {
+                let (r, yc) = arch_circle(width_mm, height_mm - wall_mm);
+                Some((wall_mm + yc, r))
+            }
+            Profile::Rect { .. } => None,
+        }
+    }
+
     /// Full width, mm.
     pub fn width(&self) -> f64 {
         match *self {

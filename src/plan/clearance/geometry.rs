@@ -90,18 +90,28 @@ pub struct CarriageBodyGeometry {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, rename = "Margins")]
 pub struct Margins {
-    /// Between any solid of one boom and any of the other. Default 300.
+    /// Between any solid of one boom and any of the other, except arm against arm. Default 300.
     pub boom_to_boom_mm: f64,
+    /// Between the two boom arms. They pivot on one bracket with their bases 2ε = 530 mm
+    /// apart, so with 150 mm arm radii they are at most 230 mm apart whenever both point
+    /// ahead; the full boom-to-boom margin there would forbid every pair. Default 50.
+    #[serde(default = "default_arm_to_arm_mm")]
+    pub arm_to_arm_mm: f64,
     /// Between any boom solid and the tunnel walls, roof, floor or face. Default 100.
     pub boom_to_rock_mm: f64,
     /// Between any boom solid and the carriage body. Default 100.
     pub boom_to_carriage_mm: f64,
 }
 
+fn default_arm_to_arm_mm() -> f64 {
+    50.0
+}
+
 impl Default for Margins {
     fn default() -> Self {
         Margins {
             boom_to_boom_mm: 300.0,
+            arm_to_arm_mm: default_arm_to_arm_mm(),
             boom_to_rock_mm: 100.0,
             boom_to_carriage_mm: 100.0,
         }
@@ -185,6 +195,7 @@ impl ClearanceGeometry {
         }
         let m = &self.margins;
         non_negative("margins", "boom_to_boom_mm", m.boom_to_boom_mm)?;
+        non_negative("margins", "arm_to_arm_mm", m.arm_to_arm_mm)?;
         non_negative("margins", "boom_to_rock_mm", m.boom_to_rock_mm)?;
         non_negative("margins", "boom_to_carriage_mm", m.boom_to_carriage_mm)
     }

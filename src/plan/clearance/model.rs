@@ -12,7 +12,7 @@ use super::ClearanceError;
 use super::boom_solids::PosedBoom;
 use super::geometry::{ClearanceGeometry, Margins};
 use super::motion::MotionBound;
-use super::name::SolidName;
+use super::name::{BoomPart, SolidName};
 use super::rock::{FacePlane, Rock};
 use super::solid::Solid;
 use crate::kinematics::Pose;
@@ -125,27 +125,45 @@ impl ClearanceModel {
     /// The closest pair between two booms' solids, against the boom-to-boom margin.
     pub fn boom_to_boom(&self, a: &PosedBoom, b: &PosedBoom) -> Clearance {
         let (sa, sb) = (a.solids(), b.solids());
+        let m = &self.geometry.margins;
+        let is_arm = |n: &SolidName| {
+            matches!(
+                n,
+                SolidName::Boom {
+                    part: BoomPart::Arm,
+                    ..
+                }
+            )
+        };
+        let margin = |i: usize, j: usize| {
+            if is_arm(&sa[i].name) && is_arm(&sb[j].name) {
+                m.arm_to_arm_mm
+            } else {
+                m.boom_to_boom_mm
+            }
+        };
+        // Rank pairs by their lower bound on the slack (distance less that pair's margin).
         let mut pairs = [(0.0, 0, 0); 16];
         for (k, pair) in pairs.iter_mut().enumerate() {
             let (i, j) = (k / 4, k % 4);
-            *pair = (sa[i].distance_lower_bound(&sb[j]), i, j);
+            *pair = (sa[i].distance_lower_bound(&sb[j]) - margin(i, j), i, j);
         }
         pairs.sort_unstable_by(|x, y| x.0.total_cmp(&y.0));
-        let mut best = (f64::INFINITY, 0, 0);
+        let mut best = (f64::INFINITY, 0.0, 0, 0);
         for (lower, i, j) in pairs {
             if lower >= best.0 {
                 break;
             }
             let d = sa[i].signed_distance(&sb[j]);
-            if d < best.0 {
-                best = (d, i, j);
+            if d - margin(i, j) < best.0 {
+                best = (d - margin(i, j), d, i, j);
             }
         }
         Clearance {
-            a: sa[best.1].name,
-            b: sb[best.2].name,
-            distance_mm: best.0,
-            margin_mm: self.geometry.margins.boom_to_boom_mm,
+            a: sa[best.2].name,
+            b: sb[best.3].name,
+            distance_mm: best.1,
+            margin_mm: margin(best.2, best.3),
         }
     }
 
