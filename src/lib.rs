@@ -24,3 +24,4 @@ pub mod rig;
 pub mod ron_text;
 pub mod site;
 pub mod units;
+pub mod whatif;

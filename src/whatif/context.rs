@@ -1,0 +1,87 @@
+//! What a sweep shares: rig, site, pattern, track geometry, noise, methods, IK settings and
+//! the IK warm starts from a nominal pose (the "nominal plan" the issue suggests: every
+//! scenario's hole targets start from it, which makes the per-hole IK about 4× faster).
+
+use super::execute::WarmStarts;
+use super::method::WhatifMethod;
+use super::scenario::{Scenario, TrackGeometry};
+use super::sensors::NoiseModel;
+use crate::ik::IkOptions;
+use crate::pattern::Pattern;
+use crate::rig::Rig;
+use crate::site::Site;
+
+/// Everything fixed across a sweep.
+pub struct Context<'a> {
+    /// The rig.
+    pub rig: &'a Rig,
+    /// The site (lasers).
+    pub site: &'a Site,
+    /// The pattern to drill.
+    pub pattern: &'a Pattern,
+    /// Track gauge and length for roll and pitch.
+    pub tracks: TrackGeometry,
+    /// Sensor noise.
+    pub noise: NoiseModel,
+    /// Methods to compare, in report order.
+    pub methods: Vec<WhatifMethod>,
+    /// IK settings for the hole targets.
+    pub ik: IkOptions,
+    /// IK warm starts from the nominal pose.
+    pub warm: WarmStarts,
+}
+
+/// The nominal scenario the warm starts are solved at: level, on the centreline, on 400 mm
+/// of muck, 5400 mm from the face.
+pub fn nominal_scenario() -> Scenario {
+    Scenario {
+        index: 0,
+        muck_mm: 400.0,
+        muck_left_minus_right_mm: 0.0,
+        muck_front_minus_back_mm: 0.0,
+        park_distance_mm: 5400.0,
+        yaw_rad: 0.0,
+        offset_mm: 0.0,
+        left_ahead_mm: 0.0,
+    }
+}
+
+/// IK settings for the hole targets: the rig's planning margins, tolerances tight enough
+/// that a noise-free what-if is exact to 1e-6 mm, and no null-space refinement (the feed's
+/// roll about its own axis does not move the hole).
+pub fn hole_ik_options(rig: &Rig) -> IkOptions {
+    IkOptions {
+        margin_rad: rig.planning.ik_margin_deg.to_radians(),
+        margin_mm: rig.planning.ik_margin_mm,
+        tol_position_mm: 1e-9,
+        tol_angle_rad: 1e-12,
+        refine_iterations: 0,
+        ..IkOptions::default()
+    }
+}
+
+impl<'a> Context<'a> {
+    /// A context with the rig's IK margins and warm starts at [`nominal_scenario`].
+    pub fn new(
+        rig: &'a Rig,
+        site: &'a Site,
+        pattern: &'a Pattern,
+        noise: NoiseModel,
+        methods: Vec<WhatifMethod>,
+    ) -> Context<'a> {
+        let tracks = TrackGeometry::PAPER_RIG;
+        let ik = hole_ik_options(rig);
+        let nominal = nominal_scenario().carriage_in_face(rig, &tracks);
+        let warm = WarmStarts::at(rig, pattern, &nominal, &ik);
+        Context {
+            rig,
+            site,
+            pattern,
+            tracks,
+            noise,
+            methods,
+            ik,
+            warm,
+        }
+    }
+}

@@ -1,0 +1,33 @@
+//! What-if under muck variations: a Monte Carlo of positioning, hole error and reach for
+//! every positioning method (issue 6), and the paper's Section 3.4 (Figs. 11-12).
+//!
+//! A [`scenario`] is the truth (park distance, yaw, muck height and its left/right and
+//! front/back differences, the face at the right laser); [`sample`] says which scenarios a
+//! sweep visits, each with its own [`rng`] stream; [`sensors`] aims both booms from the true
+//! pose and adds noise; [`method`] names the compared methods; [`context`] holds what a sweep shares; [`execute`] plans the holes
+//! from the estimate and drills them on the truth; [`evaluate`] runs one scenario through
+//! every method; [`sweep`] runs them all in parallel; [`stats`] summarises; [`paper`]
+//! reproduces Figs. 11-12. No IO.
+
+pub mod context;
+pub mod evaluate;
+pub mod execute;
+pub mod method;
+pub mod paper;
+pub mod rng;
+pub mod sample;
+pub mod scenario;
+pub mod sensors;
+pub mod stats;
+pub mod sweep;
+
+pub use context::Context;
+pub use evaluate::{Estimate, MethodOutcome, ScenarioOutcome, SideErrors, run_scenario};
+pub use execute::{Belief, HoleOutcome, WarmStarts, execute};
+pub use method::WhatifMethod;
+pub use paper::{ThetaPoint, theta_sweep};
+pub use sample::{Axis, SweepSpec};
+pub use scenario::{Scenario, TrackGeometry};
+pub use sensors::{NoiseModel, Sensed};
+pub use stats::{MethodSummary, Spread, summarise};
+pub use sweep::sweep;

@@ -1,0 +1,131 @@
+//! Statistics of the what-if: mean, p95 and max of a sample, and the per-method summary
+//! over a whole sweep (the table the paper's "94 % higher" comes from).
+
+use super::evaluate::ScenarioOutcome;
+use super::method::WhatifMethod;
+
+/// Mean, 95th percentile (nearest rank) and maximum of a sample; NaN for an empty one.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Spread {
+    /// Number of values.
+    pub n: usize,
+    /// Mean.
+    pub mean: f64,
+    /// 95th percentile, nearest rank.
+    pub p95: f64,
+    /// Maximum.
+    pub max: f64,
+}
+
+/// The spread of `values` (NaNs are ignored).
+pub fn spread(values: &[f64]) -> Spread {
+    let mut v: Vec<f64> = values.iter().copied().filter(|x| !x.is_nan()).collect();
+    if v.is_empty() {
+        return Spread {
+            n: 0,
+            mean: f64::NAN,
+            p95: f64::NAN,
+            max: f64::NAN,
+        };
+    }
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    let rank = ((0.95 * n as f64).ceil() as usize).clamp(1, n);
+    Spread {
+        n,
+        mean: v.iter().sum::<f64>() / n as f64,
+        p95: v[rank - 1],
+        max: v[n - 1],
+    }
+}
+
+/// One method over a sweep.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MethodSummary {
+    /// The method.
+    pub method: WhatifMethod,
+    /// Scenarios it located.
+    pub located: usize,
+    /// Scenarios it could not locate.
+    pub failed: usize,
+    /// |E estimated − E true|, mm.
+    pub e_error_mm: Spread,
+    /// |H estimated − H true|, mm.
+    pub h_error_mm: Spread,
+    /// Collar errors of every drilled hole on the positioning side, mm.
+    pub collar_positioning_mm: Spread,
+    /// Collar errors on the other side, mm.
+    pub collar_other_mm: Spread,
+    /// Bottom errors on the positioning side, mm.
+    pub bottom_positioning_mm: Spread,
+    /// Bottom errors on the other side, mm.
+    pub bottom_other_mm: Spread,
+    /// How much larger the mean collar error is on the other side, %: the paper's "94 %
+    /// higher" (16.7 vs 9.3 cm with the original method).
+    pub other_side_excess_pct: f64,
+    /// Mean number of unreachable holes per located scenario.
+    pub unreachable_mean: f64,
+}
+
+/// The per-method summary of `outcomes`, in the order of `methods`.
+pub fn summarise(outcomes: &[ScenarioOutcome], methods: &[WhatifMethod]) -> Vec<MethodSummary> {
+    methods
+        .iter()
+        .enumerate()
+        .map(|(k, &method)| {
+            let mut e = Vec::new();
+            let mut h = Vec::new();
+            let mut cols: [Vec<f64>; 4] = Default::default();
+            let (mut failed, mut unreachable) = (0, 0usize);
+            for o in outcomes {
+                let Ok(ms) = &o.methods else {
+                    continue;
+                };
+                let m = &ms[k];
+                let Ok(est) = &m.located else {
+                    failed += 1;
+                    continue;
+                };
+                let s = &o.scenario;
+                e.push((est.e_mm - s.offset_mm).abs());
+                h.push((est.h_mm - s.muck_mm).abs());
+                unreachable += m.unreachable;
+                for hole in m.holes.iter().filter(|x| x.boom.is_some()) {
+                    let pos = usize::from(hole.half != method.positioning_side());
+                    cols[pos].push(hole.collar_error_mm);
+                    cols[2 + pos].push(hole.bottom_error_mm);
+                }
+            }
+            let collar_positioning_mm = spread(&cols[0]);
+            let collar_other_mm = spread(&cols[1]);
+            MethodSummary {
+                method,
+                located: e.len(),
+                failed,
+                e_error_mm: spread(&e),
+                h_error_mm: spread(&h),
+                collar_positioning_mm,
+                collar_other_mm,
+                bottom_positioning_mm: spread(&cols[2]),
+                bottom_other_mm: spread(&cols[3]),
+                other_side_excess_pct: 100.0
+                    * (collar_other_mm.mean / collar_positioning_mm.mean - 1.0),
+                unreachable_mean: unreachable as f64 / e.len().max(1) as f64,
+            }
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn spread_by_hand() {
+        let v: Vec<f64> = (1..=20).map(f64::from).collect();
+        let s = spread(&v);
+        assert_eq!((s.n, s.mean, s.p95, s.max), (20, 10.5, 19.0, 20.0));
+        assert!(spread(&[]).mean.is_nan());
+        assert_eq!(spread(&[3.0, f64::NAN]).n, 1);
+    }
+}
