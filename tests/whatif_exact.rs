@@ -89,7 +89,8 @@ fn zero_noise_dual_and_fused_drill_every_hole_exactly() {
         }
         // Count the scenes where the paper's literal rule would have taken the wrong root.
         let pose = o.scenario.carriage_in_face(&rig, &ctx.tracks);
-        let [l, r] = ideal_readings(&rig, &site, &pose, o.scenario.left_ahead_mm).unwrap();
+        let [l, r] =
+            ideal_readings(&rig, &site, &pose, o.scenario.left_ahead_mm, &ctx.habit).unwrap();
         let inputs = Inputs {
             rig: &rig,
             site: &site,
@@ -123,7 +124,7 @@ fn single_boom_with_the_true_theta_is_exact() {
         let mut s = jumbo::whatif::rng::Stream::for_scenario(3, i);
         let scenario = spec.scenario(i, &mut s);
         let truth = scenario.carriage_in_face(&rig, &ctx.tracks);
-        let [l, r] = ideal_readings(&rig, &site, &truth, 0.0).unwrap();
+        let [l, r] = ideal_readings(&rig, &site, &truth, 0.0, &ctx.habit).unwrap();
         let inputs = Inputs {
             rig: &rig,
             site: &site,

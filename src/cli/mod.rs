@@ -17,6 +17,9 @@ mod plan;
 mod reach;
 mod render;
 mod report;
+mod whatif;
+mod whatif_args;
+mod whatif_report;
 mod write;
 
 use clap::{Parser, Subcommand};
@@ -45,6 +48,8 @@ enum Command {
     Pattern(pattern::PatternArgs),
     /// Draw a pattern's face as SVG.
     Render(render::RenderArgs),
+    /// What-if: Monte Carlo of positioning and hole error over muck, tilt and sensor noise.
+    Whatif(whatif_args::WhatifArgs),
 }
 
 /// Parses the command line, runs the subcommand and maps the outcome to an exit code.
@@ -58,6 +63,7 @@ pub fn run() -> std::process::ExitCode {
         Command::Reach(a) => reach::run(&a),
         Command::Pattern(a) => pattern::run(&a),
         Command::Render(a) => render::run(&a),
+        Command::Whatif(a) => whatif::run(&a),
     };
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,

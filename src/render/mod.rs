@@ -6,6 +6,7 @@
 
 pub mod face;
 pub mod plan;
+pub mod plot;
 pub mod reach;
 pub mod scene;
 pub mod svg;

@@ -5,7 +5,7 @@
 use super::execute::WarmStarts;
 use super::method::WhatifMethod;
 use super::scenario::{Scenario, TrackGeometry};
-use super::sensors::NoiseModel;
+use super::sensors::{AlignmentHabit, NoiseModel};
 use crate::ik::IkOptions;
 use crate::pattern::Pattern;
 use crate::rig::Rig;
@@ -29,6 +29,8 @@ pub struct Context<'a> {
     pub ik: IkOptions,
     /// IK warm starts from the nominal pose.
     pub warm: WarmStarts,
+    /// How the operator aligns the booms (the free turn about each laser).
+    pub habit: AlignmentHabit,
 }
 
 /// The nominal scenario the warm starts are solved at: level, on the centreline, on 400 mm
@@ -61,7 +63,8 @@ pub fn hole_ik_options(rig: &Rig) -> IkOptions {
 }
 
 impl<'a> Context<'a> {
-    /// A context with the rig's IK margins and warm starts at [`nominal_scenario`].
+    /// A context with the rig's IK margins, warm starts at [`nominal_scenario`] and the
+    /// paper's alignment habit.
     pub fn new(
         rig: &'a Rig,
         site: &'a Site,
@@ -82,6 +85,7 @@ impl<'a> Context<'a> {
             methods,
             ik,
             warm,
+            habit: AlignmentHabit::paper(rig),
         }
     }
 }

@@ -83,6 +83,7 @@ pub fn run_scenario(ctx: &Context, spec: &SweepSpec, seed: u64, index: u64) -> S
         &true_pose,
         &scenario,
         &ctx.noise,
+        &ctx.habit,
         &mut stream,
     )
     .map_err(|e| e.to_string())

@@ -5,14 +5,23 @@
 //! carriage pose (the foundation issue's aiming, with the face at each laser where the
 //! scenario puts it). Noise is then added in the user's units, as a real sensor errs:
 //! degrees on r1..r5, millimetres on r6, degrees on the roll a tilt sensor reports.
+//!
+//! **How the operator aligns.** Aiming fixes five conditions; the sixth freedom, the feed's
+//! turn θ about its laser, is the operator's habit. The single-boom method's assumption
+//! θ = 0 only makes sense for an operator who keeps the feed upright, as in the paper's
+//! example (θ_L = 3.38°). So the what-if aims each boom to the alignment nearest a
+//! preferred configuration, by default the paper's own alignment readings
+//! ([`AlignmentHabit::paper`]); the IK's default (nearest the reference position) turns the
+//! feed by some 50-75° about the laser, which no operator does.
 
 use super::rng::Stream;
 use super::scenario::Scenario;
-use crate::ik::{AimError, IkOptions, aim};
+use crate::ik::aim::alignment_task;
+use crate::ik::{AimError, IkOptions, solve};
 use crate::kinematics::Pose;
 use crate::locate::attitude::roll;
 use crate::rig::reading::Readings;
-use crate::rig::{Rig, Side};
+use crate::rig::{JointVector, Rig, Side};
 use crate::site::Site;
 
 /// Standard deviations of the sensor noise, in the user's units.
@@ -39,22 +48,46 @@ pub struct Sensed {
     pub true_roll_rad: f64,
 }
 
-/// Aiming tolerances tight enough that a noise-free what-if is exact to well below 1e-6 mm.
+/// Aiming tolerances tight enough that a noise-free what-if is exact to well below 1e-6 mm,
+/// and margins that keep every aligned joint 0.5° (the feed 5 mm) inside its range: an
+/// operator does not align against a stop, and noise of a few σ then cannot push a reading
+/// out of range (which `locate` rejects as bad input).
 pub fn aim_options() -> IkOptions {
     IkOptions {
+        margin_rad: 0.5_f64.to_radians(),
+        margin_mm: 5.0,
         tol_position_mm: 1e-9,
         tol_angle_rad: 1e-12,
         ..IkOptions::default()
     }
 }
 
+/// The configuration each boom's alignment is drawn towards (left, right); `None` is the
+/// IK's default, the reference position.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AlignmentHabit(pub [Option<JointVector>; 2]);
+
+impl AlignmentHabit {
+    /// The paper's alignment (METHOD.md §6 readings) on `rig`, where those readings are
+    /// valid joint positions of it.
+    pub fn paper(rig: &Rig) -> AlignmentHabit {
+        let obs = crate::obs::paper_observation();
+        let r = [obs.left_readings(), obs.right_readings()];
+        AlignmentHabit(std::array::from_fn(|k| {
+            r[k].and_then(|r| rig.boom(Side::BOTH[k]).joints_from_readings(&r).ok())
+        }))
+    }
+}
+
 /// Readings of both booms aligned with their lasers from `carriage_in_face` (the truth), with
-/// the face at Z_G = 0 at the left laser and −`left_ahead_mm` at the right.
+/// the face at Z_G = 0 at the left laser and −`left_ahead_mm` at the right, each boom in the
+/// alignment nearest `habit`.
 pub fn ideal_readings(
     rig: &Rig,
     site: &Site,
     carriage_in_face: &Pose,
     left_ahead_mm: f64,
+    habit: &AlignmentHabit,
 ) -> Result<[Readings; 2], AimError> {
     let opts = aim_options();
     let mut out = [[0.0; 6]; 2];
@@ -65,8 +98,18 @@ pub fn ideal_readings(
             -left_ahead_mm
         };
         let boom = rig.boom(side);
-        let q = aim(boom, carriage_in_face, site.laser(side), face_z, &opts)?;
-        out[k] = boom.readings_from_joints(&q);
+        let task = alignment_task(boom, carriage_in_face, site.laser(side), face_z);
+        let sol = solve(boom, &task, habit.0[k].as_ref(), &opts);
+        if !sol.solved {
+            return Err(AimError {
+                side,
+                position_mm: sol.error.position_mm,
+                angle_deg: sol.error.angle_rad.to_degrees(),
+                limited: "see jumbo ik".into(),
+                best: sol.joints,
+            });
+        }
+        out[k] = boom.readings_from_joints(&sol.joints);
     }
     Ok(out)
 }
@@ -107,8 +150,9 @@ pub fn sense_scenario(
     pose: &Pose,
     scenario: &Scenario,
     noise: &NoiseModel,
+    habit: &AlignmentHabit,
     s: &mut Stream,
 ) -> Result<Sensed, AimError> {
-    let ideal = ideal_readings(rig, site, pose, scenario.left_ahead_mm)?;
+    let ideal = ideal_readings(rig, site, pose, scenario.left_ahead_mm, habit)?;
     Ok(sense(&ideal, pose, noise, s))
 }

@@ -1,0 +1,126 @@
+//! `jumbo whatif`: a Monte Carlo of positioning and hole error over muck, tilt, park
+//! distance, yaw and sensor noise, for every positioning method (issue 6); optionally the
+//! paper's Figs. 11-12.
+
+use std::io::IsTerminal;
+
+use indicatif::{ProgressBar, ProgressStyle};
+use jumbo::locate::Inputs;
+use jumbo::rig::Side;
+use jumbo::whatif::{
+    Axis, Context, NoiseModel, SweepSpec, TrackGeometry, summarise, sweep, theta_sweep,
+};
+
+use super::error::CliError;
+use super::inputs::load;
+use super::pattern_file::{load as load_pattern, load_text};
+use super::whatif_args::WhatifArgs;
+use super::whatif_report::{csv, figures, muck_plot, print_table, summary_json};
+use super::write::write_atomic;
+
+/// The default pattern, shared with `jumbo plan`.
+const DEFAULT_PATTERN: &str = include_str!("../../patterns/paper-roadway-burn.ron");
+
+/// Runs `jumbo whatif`.
+pub fn run(a: &WhatifArgs) -> Result<(), CliError> {
+    let loaded = load(&a.sources)?;
+    let limits = jumbo::pattern::Limits::default();
+    let pattern_file = match &a.pattern {
+        Some(p) => load_pattern(p, &limits)?,
+        None => load_text(
+            DEFAULT_PATTERN.to_string(),
+            "patterns/paper-roadway-burn.ron".into(),
+            &limits,
+        )?,
+    };
+    let pattern = pattern_file.valid()?;
+    let spec = SweepSpec {
+        muck_mm: a.muck.clone(),
+        muck_left_minus_right_mm: a.muck_diff.clone(),
+        muck_front_minus_back_mm: a.muck_diff_fb.clone(),
+        park_distance_mm: a.park_distance.clone(),
+        yaw_rad: Axis::Uniform {
+            lo: -a.yaw_deg.to_radians(),
+            hi: a.yaw_deg.to_radians(),
+        },
+        offset_mm: a.offset.clone(),
+        left_ahead_mm: a.left_ahead.clone(),
+        trials: a.trials,
+    };
+    if spec.len() > 10_000_000 {
+        return Err(CliError::input(format!(
+            "the sweep has {} scenarios; at most 10 million are allowed",
+            spec.len()
+        )));
+    }
+    let noise = NoiseModel {
+        encoder_deg: a.noise_encoder_deg,
+        feed_mm: a.noise_feed_mm,
+        tilt_deg: a.noise_tilt_deg,
+    };
+    let mut ctx = Context::new(
+        &loaded.rig,
+        &loaded.site,
+        pattern,
+        noise,
+        a.methods.0.clone(),
+    );
+    ctx.tracks = TrackGeometry {
+        gauge_mm: a
+            .track_gauge_mm
+            .unwrap_or(TrackGeometry::PAPER_RIG.gauge_mm),
+        length_mm: a
+            .track_length_mm
+            .unwrap_or(TrackGeometry::PAPER_RIG.length_mm),
+    };
+    let bar = if std::io::stderr().is_terminal() {
+        let b = ProgressBar::new(spec.len() as u64);
+        if let Ok(style) =
+            ProgressStyle::with_template("{bar:40} {pos}/{len} scenarios, {per_sec}, eta {eta}")
+        {
+            b.set_style(style);
+        }
+        b
+    } else {
+        ProgressBar::hidden()
+    };
+    let outcomes = sweep(&ctx, &spec, a.seed, &|| bar.inc(1));
+    bar.finish_and_clear();
+    let summary = summarise(&outcomes, &ctx.methods);
+    if let Some(path) = &a.csv {
+        write_atomic(path, &csv(&outcomes, &ctx.methods))?;
+    }
+    if let Some(path) = &a.svg {
+        write_atomic(path, &muck_plot(&outcomes, &ctx.methods))?;
+    }
+    if let Some(dir) = &a.paper_figures {
+        paper_figures(dir, &loaded)?;
+    }
+    let aimable = outcomes.iter().filter(|o| o.methods.is_ok()).count();
+    if a.json {
+        println!("{}", summary_json(&summary, outcomes.len(), aimable, a));
+    } else {
+        print_table(&summary, outcomes.len(), aimable, pattern.holes.len(), a);
+    }
+    Ok(())
+}
+
+/// Figs. 11-12 from the observation's readings: θ_L over ±10° in 0.5° steps.
+fn paper_figures(dir: &std::path::Path, loaded: &super::inputs::Loaded) -> Result<(), CliError> {
+    let inputs = Inputs {
+        rig: &loaded.rig,
+        site: &loaded.site,
+        left: loaded.obs.left_readings(),
+        right: loaded.obs.right_readings(),
+        survey: None,
+    };
+    let thetas: Vec<f64> = (-20..=20).map(|k| (0.5 * k as f64).to_radians()).collect();
+    let (theta_true, points) =
+        theta_sweep(&inputs, Side::Left, &thetas).map_err(CliError::input)?;
+    std::fs::create_dir_all(dir)
+        .map_err(|e| CliError::Failed(format!("cannot create {}: {e}", dir.display())))?;
+    for (name, text) in figures(&points, theta_true) {
+        write_atomic(&dir.join(name), &text)?;
+    }
+    Ok(())
+}

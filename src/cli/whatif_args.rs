@@ -1,0 +1,149 @@
+//! Flags of `jumbo whatif` and their value parsers: sweep axes as `LO:HI:STEP` (a grid),
+//! `LO:HI` (uniform per scenario) or `V` (fixed), and the method list.
+
+use std::path::PathBuf;
+
+use clap::Args;
+use jumbo::whatif::{Axis, WhatifMethod};
+
+use super::args;
+use super::inputs::SourceArgs;
+
+/// Arguments of `jumbo whatif`.
+#[derive(Debug, Clone, Args)]
+pub struct WhatifArgs {
+    #[command(flatten)]
+    pub sources: SourceArgs,
+    /// Pattern to drill (RON). Default: patterns/paper-roadway-burn.ron, embedded.
+    #[arg(long, value_name = "FILE")]
+    pub pattern: Option<PathBuf>,
+    /// Mean muck height under the tracks H, mm: LO:HI:STEP (grid), LO:HI (uniform) or V.
+    #[arg(long, value_name = "SPEC", default_value = "0:800:50", allow_hyphen_values = true, value_parser = axis)]
+    pub muck: Axis,
+    /// Muck under the left track minus under the right, mm (gives roll through the gauge).
+    #[arg(long, value_name = "SPEC", default_value = "-200:200:50", allow_hyphen_values = true, value_parser = axis)]
+    pub muck_diff: Axis,
+    /// Muck under the front minus under the back, mm (gives pitch through the track length).
+    #[arg(long, value_name = "SPEC", default_value = "-100:100", allow_hyphen_values = true, value_parser = axis)]
+    pub muck_diff_fb: Axis,
+    /// Distance of the carriage reference point back from the face at the left laser, mm.
+    #[arg(long, value_name = "SPEC", default_value = "4800:6000", allow_hyphen_values = true, value_parser = axis)]
+    pub park_distance: Axis,
+    /// Yaw: uniform in ±DEG.
+    #[arg(long, value_name = "DEG", default_value_t = 3.0, value_parser = args::non_negative)]
+    pub yaw_deg: f64,
+    /// Lateral offset E of the carriage from the centreline, mm.
+    #[arg(long, value_name = "SPEC", default_value = "-300:300", allow_hyphen_values = true, value_parser = axis)]
+    pub offset: Axis,
+    /// How much further the face has advanced at the left laser than at the right, mm.
+    #[arg(long, value_name = "SPEC", default_value = "-200:200", allow_hyphen_values = true, value_parser = axis)]
+    pub left_ahead: Axis,
+    /// Encoder noise (r1..r5), standard deviation in degrees.
+    #[arg(long, value_name = "DEG", default_value_t = 0.05, value_parser = args::non_negative)]
+    pub noise_encoder_deg: f64,
+    /// Feed extension noise (r6), standard deviation in mm.
+    #[arg(long, value_name = "MM", default_value_t = 1.0, value_parser = args::non_negative)]
+    pub noise_feed_mm: f64,
+    /// Tilt sensor (carriage roll) noise, standard deviation in degrees.
+    #[arg(long, value_name = "DEG", default_value_t = 0.2, value_parser = args::non_negative)]
+    pub noise_tilt_deg: f64,
+    /// Track gauge (centre to centre), mm. Default: the paper rig's estimate.
+    #[arg(long, value_name = "MM", value_parser = args::positive)]
+    pub track_gauge_mm: Option<f64>,
+    /// Track length on the ground, mm. Default: the paper rig's estimate.
+    #[arg(long, value_name = "MM", value_parser = args::positive)]
+    pub track_length_mm: Option<f64>,
+    /// Scenarios per grid point.
+    #[arg(long, value_name = "N", default_value_t = 1, value_parser = positive_count)]
+    pub trials: usize,
+    /// Seed of the scenario streams.
+    #[arg(long, value_name = "S", default_value_t = 1)]
+    pub seed: u64,
+    /// Methods to compare, comma-separated: dual, fused, single-left, single-right,
+    /// single-left-tilt, single-right-tilt.
+    #[arg(long, value_name = "LIST", default_value = "dual,fused,single-left,single-right,single-left-tilt,single-right-tilt", value_parser = methods)]
+    pub methods: Methods,
+    /// Write one row per scenario × method here (CSV).
+    #[arg(long, value_name = "FILE.csv")]
+    pub csv: Option<PathBuf>,
+    /// Plot the other-side collar error against the muck height per method (SVG).
+    #[arg(long, value_name = "FILE.svg")]
+    pub svg: Option<PathBuf>,
+    /// Write the paper's Figs. 11-12 (SVG and CSV) into this directory, from the observation's
+    /// readings (default: the paper's).
+    #[arg(long, value_name = "DIR")]
+    pub paper_figures: Option<PathBuf>,
+    /// Print the summary as one JSON object instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// A list of methods (a newtype so clap treats it as one value).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Methods(pub Vec<WhatifMethod>);
+
+fn methods(text: &str) -> Result<Methods, String> {
+    let mut out = Vec::new();
+    for name in text.split(',').map(str::trim).filter(|s| !s.is_empty()) {
+        let m = WhatifMethod::parse(name).ok_or_else(|| {
+            let all: Vec<&str> = WhatifMethod::ALL.iter().map(|m| m.name()).collect();
+            format!("unknown method '{name}' (one of: {})", all.join(", "))
+        })?;
+        if !out.contains(&m) {
+            out.push(m);
+        }
+    }
+    if out.is_empty() {
+        return Err("no method given".into());
+    }
+    Ok(Methods(out))
+}
+
+fn positive_count(text: &str) -> Result<usize, String> {
+    match text.trim().parse::<usize>() {
+        Ok(n) if n > 0 => Ok(n),
+        _ => Err(format!("'{text}' is not a positive whole number")),
+    }
+}
+
+/// Parses `LO:HI:STEP`, `LO:HI` or `V` (user units; the caller converts).
+pub fn axis(text: &str) -> Result<Axis, String> {
+    let parts: Vec<&str> = text.split(':').collect();
+    let num = |s: &str| args::finite(s);
+    match parts.as_slice() {
+        [v] => Ok(Axis::fixed(num(v)?)),
+        [lo, hi] => {
+            let (lo, hi) = (num(lo)?, num(hi)?);
+            if hi < lo {
+                return Err(format!("range {lo}:{hi} is reversed"));
+            }
+            Ok(Axis::Uniform { lo, hi })
+        }
+        [lo, hi, step] => {
+            let (lo, hi, step) = (num(lo)?, num(hi)?, num(step)?);
+            Axis::grid(lo, hi, step).ok_or_else(|| {
+                format!(
+                    "grid {lo}:{hi}:{step} needs LO <= HI, a positive step and at most 1e6 values"
+                )
+            })
+        }
+        _ => Err(format!("'{text}' is not LO:HI:STEP, LO:HI or a number")),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn axis_forms() {
+        assert_eq!(axis("5").unwrap(), Axis::fixed(5.0));
+        assert_eq!(axis("-1:2").unwrap(), Axis::Uniform { lo: -1.0, hi: 2.0 });
+        assert_eq!(
+            axis("0:100:50").unwrap(),
+            Axis::Grid(vec![0.0, 50.0, 100.0])
+        );
+        assert!(axis("2:1").is_err() && axis("0:1:0").is_err() && axis("a").is_err());
+        assert!(methods("dual,nope").is_err() && methods(",").is_err());
+    }
+}

@@ -1,0 +1,262 @@
+//! Output of `jumbo whatif`: the CSV (one row per scenario × method), the summary table and
+//! JSON per method, the muck plot, and the paper's Figs. 11-12 as SVG + CSV. Degrees and mm.
+
+use std::fmt::Write;
+
+use jumbo::render::plot::{LinePlot, PALETTE, Series, plot_svg};
+use jumbo::whatif::{MethodSummary, ScenarioOutcome, Spread, ThetaPoint, WhatifMethod};
+use serde_json::json;
+
+use super::whatif_args::WhatifArgs;
+
+const HEADER: &str = "scenario,method,muck_mm,muck_left_minus_right_mm,muck_front_minus_back_mm,park_distance_mm,yaw_deg,e_true_mm,left_ahead_mm,roll_deg,pitch_deg,status,h_true_mm,e_est_mm,h_est_mm,e_error_mm,h_error_mm,pose_error_mm,pose_error_deg,collar_pos_mean_mm,collar_pos_p95_mm,collar_pos_max_mm,collar_other_mean_mm,collar_other_p95_mm,collar_other_max_mm,bottom_pos_mean_mm,bottom_pos_p95_mm,bottom_pos_max_mm,bottom_other_mean_mm,bottom_other_p95_mm,bottom_other_max_mm,drilled,unreachable";
+
+/// A number with `d` decimals, empty when it is not finite.
+fn num(v: f64, d: usize) -> String {
+    if v.is_finite() {
+        format!("{v:.d$}")
+    } else {
+        String::new()
+    }
+}
+
+fn spread_cells(s: &Spread) -> String {
+    format!("{},{},{}", num(s.mean, 4), num(s.p95, 4), num(s.max, 4))
+}
+
+/// One row per scenario × method. A scenario the booms cannot align from gets one row per
+/// method with status `aim-failed`; the "pos" columns are the method's positioning side
+/// (the left half of the face for dual and fused).
+pub fn csv(outcomes: &[ScenarioOutcome], methods: &[WhatifMethod]) -> String {
+    let mut out = String::from(HEADER);
+    out.push('\n');
+    for o in outcomes {
+        let s = &o.scenario;
+        let inputs = format!(
+            "{},{},{},{},{},{}",
+            num(s.muck_left_minus_right_mm, 3),
+            num(s.muck_front_minus_back_mm, 3),
+            num(s.park_distance_mm, 3),
+            num(s.yaw_rad.to_degrees(), 4),
+            num(s.offset_mm, 3),
+            num(s.left_ahead_mm, 3),
+        );
+        let lead = |m: WhatifMethod| {
+            format!(
+                "{},{},{},{inputs},{},{}",
+                s.index,
+                m.name(),
+                num(s.muck_mm, 3),
+                num(o.roll_rad.to_degrees(), 4),
+                num(o.pitch_rad.to_degrees(), 4)
+            )
+        };
+        let h_true = num(s.muck_mm, 3);
+        let Ok(ms) = &o.methods else {
+            for &m in methods {
+                let _ = writeln!(out, "{},aim-failed,{h_true}{}", lead(m), ",".repeat(20));
+            }
+            continue;
+        };
+        for m in ms {
+            let Ok(est) = &m.located else {
+                let _ = writeln!(
+                    out,
+                    "{},locate-failed,{h_true}{}",
+                    lead(m.method),
+                    ",".repeat(20)
+                );
+                continue;
+            };
+            let e = &m.errors;
+            let drilled = m.holes.len() - m.unreachable;
+            let _ = writeln!(
+                out,
+                "{},ok,{h_true},{},{},{},{},{},{},{},{},{},{},{drilled},{}",
+                lead(m.method),
+                num(est.e_mm, 3),
+                num(est.h_mm, 3),
+                num(est.e_mm - s.offset_mm, 4),
+                num(est.h_mm - s.muck_mm, 4),
+                num(est.position_error_mm, 4),
+                num(est.rotation_error_rad.to_degrees(), 5),
+                spread_cells(&e.collar_positioning),
+                spread_cells(&e.collar_other),
+                spread_cells(&e.bottom_positioning),
+                spread_cells(&e.bottom_other),
+                m.unreachable
+            );
+        }
+    }
+    out
+}
+
+/// The summary as a table on stdout.
+pub fn print_table(
+    summary: &[MethodSummary],
+    scenarios: usize,
+    aimable: usize,
+    holes: usize,
+    a: &WhatifArgs,
+) {
+    println!(
+        "jumbo whatif: {scenarios} scenarios ({aimable} in reach of both lasers), {holes} holes, seed {}; noise: encoders {} deg, feed {} mm, tilt {} deg",
+        a.seed, a.noise_encoder_deg, a.noise_feed_mm, a.noise_tilt_deg
+    );
+    println!(
+        "  {:<18} {:>6} {:>14} {:>14} {:>16} {:>16} {:>14} {:>8} {:>7}",
+        "method",
+        "ok",
+        "|dE| mean/p95",
+        "|dH| mean/p95",
+        "collar pos m/p95",
+        "collar oth m/p95",
+        "bottom pos/oth",
+        "excess",
+        "unreach"
+    );
+    let pair = |a: f64, b: f64| format!("{:.1}/{:.1}", a, b);
+    for s in summary {
+        println!(
+            "  {:<18} {:>6} {:>14} {:>14} {:>16} {:>16} {:>14} {:>8} {:>7.1}",
+            s.method.name(),
+            s.located,
+            pair(s.e_error_mm.mean, s.e_error_mm.p95),
+            pair(s.h_error_mm.mean, s.h_error_mm.p95),
+            pair(s.collar_positioning_mm.mean, s.collar_positioning_mm.p95),
+            pair(s.collar_other_mm.mean, s.collar_other_mm.p95),
+            pair(s.bottom_positioning_mm.mean, s.bottom_other_mm.mean),
+            excess(s),
+            s.unreachable_mean
+        );
+    }
+    println!(
+        "  errors in mm; \"pos\" is the positioning boom's half of the face (left half for dual/fused); excess = other-side mean collar error over the positioning side's (the paper: 94 %)"
+    );
+}
+
+/// The other-side excess as `NN%`, or `-` when both sides are exact (a ratio of rounding).
+fn excess(s: &MethodSummary) -> String {
+    if s.collar_positioning_mm.mean > 1e-3 && s.other_side_excess_pct.is_finite() {
+        format!("{:.0}%", s.other_side_excess_pct)
+    } else {
+        "-".into()
+    }
+}
+
+fn spread_json(s: &Spread) -> serde_json::Value {
+    let f = |v: f64| if v.is_finite() { json!(v) } else { json!(null) };
+    json!({"n": s.n, "mean": f(s.mean), "p95": f(s.p95), "max": f(s.max)})
+}
+
+/// The summary as one JSON object.
+pub fn summary_json(
+    summary: &[MethodSummary],
+    scenarios: usize,
+    aimable: usize,
+    a: &WhatifArgs,
+) -> serde_json::Value {
+    let methods: Vec<_> = summary
+        .iter()
+        .map(|s| {
+            json!({
+                "method": s.method.name(),
+                "located": s.located,
+                "failed": s.failed,
+                "e_error_mm": spread_json(&s.e_error_mm),
+                "h_error_mm": spread_json(&s.h_error_mm),
+                "collar_positioning_mm": spread_json(&s.collar_positioning_mm),
+                "collar_other_mm": spread_json(&s.collar_other_mm),
+                "bottom_positioning_mm": spread_json(&s.bottom_positioning_mm),
+                "bottom_other_mm": spread_json(&s.bottom_other_mm),
+                "other_side_excess_pct": if s.other_side_excess_pct.is_finite() { json!(s.other_side_excess_pct) } else { json!(null) },
+                "unreachable_mean": s.unreachable_mean,
+            })
+        })
+        .collect();
+    json!({"scenarios": scenarios, "aimable": aimable, "seed": a.seed, "methods": methods})
+}
+
+/// Mean other-side collar error per muck height, one line per method.
+pub fn muck_plot(outcomes: &[ScenarioOutcome], methods: &[WhatifMethod]) -> String {
+    let series = methods
+        .iter()
+        .enumerate()
+        .map(|(k, m)| {
+            let mut by_muck: std::collections::BTreeMap<i64, (f64, usize)> = Default::default();
+            for o in outcomes {
+                let Ok(ms) = &o.methods else { continue };
+                let c = ms[k].errors.collar_other;
+                if c.n > 0 {
+                    let e = by_muck
+                        .entry(o.scenario.muck_mm.round() as i64)
+                        .or_default();
+                    e.0 += c.mean * c.n as f64;
+                    e.1 += c.n;
+                }
+            }
+            Series {
+                label: m.name().to_string(),
+                points: by_muck
+                    .into_iter()
+                    .map(|(h, (sum, n))| (h as f64, sum / n as f64))
+                    .collect(),
+                colour: PALETTE[k % PALETTE.len()],
+            }
+        })
+        .collect();
+    plot_svg(&LinePlot {
+        title: "Collar error on the other side against muck height".into(),
+        x_label: "muck height H, mm".into(),
+        y_label: "mean collar error, mm".into(),
+        series,
+    })
+}
+
+/// Figs. 11-12 as `(file name, contents)`: SVG and CSV each.
+pub fn figures(points: &[ThetaPoint], theta_true: f64) -> Vec<(&'static str, String)> {
+    let deg = |r: f64| r.to_degrees();
+    let mut c11 = String::from("theta_left_deg,e_mm,h_mm\n");
+    let mut c12 = String::from("theta_left_deg,theta_error_deg,far_side_error_mm\n");
+    for p in points {
+        let _ = writeln!(c11, "{:.2},{:.3},{:.3}", deg(p.theta_rad), p.e_mm, p.h_mm);
+        let _ = writeln!(
+            c12,
+            "{:.2},{:.4},{:.3}",
+            deg(p.theta_rad),
+            deg(p.theta_error_rad),
+            p.far_error_mm
+        );
+    }
+    let line = |label: &str, k: usize, f: &dyn Fn(&ThetaPoint) -> (f64, f64)| Series {
+        label: label.into(),
+        points: points.iter().map(f).collect(),
+        colour: PALETTE[k],
+    };
+    let fig11 = plot_svg(&LinePlot {
+        title: format!(
+            "Fig. 11: single-boom H and E against the assumed theta_L (true {:.2} deg)",
+            deg(theta_true)
+        ),
+        x_label: "assumed theta_L, deg".into(),
+        y_label: "mm".into(),
+        series: vec![
+            line("H", 0, &|p| (deg(p.theta_rad), p.h_mm)),
+            line("E", 1, &|p| (deg(p.theta_rad), p.e_mm)),
+        ],
+    });
+    let fig12 = plot_svg(&LinePlot {
+        title: "Fig. 12: hole error at the far (right) laser point against the theta error".into(),
+        x_label: "theta_L error (assumed - true), deg".into(),
+        y_label: "hole error, mm".into(),
+        series: vec![line("far side", 1, &|p| {
+            (deg(p.theta_error_rad), p.far_error_mm)
+        })],
+    });
+    vec![
+        ("fig11.svg", fig11),
+        ("fig11.csv", c11),
+        ("fig12.svg", fig12),
+        ("fig12.csv", c12),
+    ]
+}
