@@ -1,0 +1,158 @@
+//! `jumbo whatif` end to end: the paper's Figs. 11-12 against METHOD.md §6, byte-identical
+//! CSV whatever the thread count, noise that grows the error, the single-boom far-side
+//! excess, and bad flags exiting 2.
+
+use assert_cmd::Command;
+
+fn jumbo() -> Command {
+    Command::cargo_bin("jumbo").unwrap()
+}
+
+/// A small, fast sweep.
+const SMALL: &[&str] = &[
+    "whatif",
+    "--muck",
+    "0:800:400",
+    "--muck-diff",
+    "-100:100:100",
+    "--park-distance",
+    "4800:5400",
+    "--trials",
+    "2",
+];
+
+fn csv_value(text: &str, row: &str, col: &str) -> f64 {
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let k = header.iter().position(|h| *h == col).unwrap();
+    let line = lines.find(|l| l.starts_with(row)).unwrap();
+    line.split(',').nth(k).unwrap().parse().unwrap()
+}
+
+#[test]
+fn paper_figures_11_and_12_match_method_md() {
+    let dir = tempfile::tempdir().unwrap();
+    jumbo()
+        .args(["whatif", "--muck", "0", "--muck-diff", "0", "--trials", "1"])
+        .arg("--paper-figures")
+        .arg(dir.path())
+        .assert()
+        .success();
+    let f11 = std::fs::read_to_string(dir.path().join("fig11.csv")).unwrap();
+    let f12 = std::fs::read_to_string(dir.path().join("fig12.csv")).unwrap();
+    // METHOD.md §6: H = 782/501/224 mm at θ_L = −10/0/+10°, E = 85 mm at +10°.
+    for (theta, h) in [("-10.00,", 782.0), ("0.00,", 501.0), ("10.00,", 224.0)] {
+        let got = csv_value(&f11, theta, "h_mm");
+        assert!((got - h).abs() < 1.0, "H at {theta} {got}");
+    }
+    assert!((csv_value(&f11, "10.00,", "e_mm") - 85.0).abs() < 1.0);
+    // Far-side hole error ≈ 752 mm at θ_L = −10° (θ error −13.38°), zero at the true θ.
+    assert!((csv_value(&f12, "-10.00,", "far_side_error_mm") - 752.0).abs() < 1.0);
+    assert!((csv_value(&f12, "-10.00,", "theta_error_deg") + 13.381).abs() < 0.01);
+    for name in ["fig11.svg", "fig12.svg"] {
+        let svg = std::fs::read_to_string(dir.path().join(name)).unwrap();
+        roxmltree::Document::parse(&svg).unwrap();
+    }
+}
+
+#[test]
+fn seed_7_gives_byte_identical_csv_on_one_and_two_threads() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut outs = Vec::new();
+    for threads in ["1", "2"] {
+        let path = dir.path().join(format!("t{threads}.csv"));
+        jumbo()
+            .env("RAYON_NUM_THREADS", threads)
+            .args(SMALL)
+            .args(["--seed", "7", "--csv"])
+            .arg(&path)
+            .assert()
+            .success();
+        outs.push(std::fs::read(&path).unwrap());
+    }
+    assert_eq!(outs[0], outs[1]);
+    assert!(outs[0].len() > 1000);
+}
+
+fn summary(extra: &[&str]) -> serde_json::Value {
+    let out = jumbo()
+        .args(&SMALL[..SMALL.len() - 2])
+        .args(["--trials", "6", "--json"])
+        .args(extra)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+fn method<'a>(v: &'a serde_json::Value, name: &str) -> &'a serde_json::Value {
+    v["methods"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|m| m["method"] == name)
+        .unwrap()
+}
+
+#[test]
+fn error_grows_with_noise_and_single_boom_misses_more_on_the_far_side() {
+    let quiet = summary(&[
+        "--noise-encoder-deg",
+        "0.01",
+        "--noise-feed-mm",
+        "0.2",
+        "--noise-tilt-deg",
+        "0.05",
+    ]);
+    let loud = summary(&[
+        "--noise-encoder-deg",
+        "0.1",
+        "--noise-feed-mm",
+        "2",
+        "--noise-tilt-deg",
+        "0.5",
+    ]);
+    for name in ["fused", "single-left-tilt", "single-right-tilt"] {
+        let q = method(&quiet, name)["collar_other_mm"]["mean"]
+            .as_f64()
+            .unwrap();
+        let l = method(&loud, name)["collar_other_mm"]["mean"]
+            .as_f64()
+            .unwrap();
+        assert!(l > 3.0 * q, "{name}: {q} -> {l}");
+    }
+    // The single-boom methods turn the carriage about the aligned laser: the far half of the
+    // face misses more. Dual and fused have no such side.
+    for name in [
+        "single-left",
+        "single-right",
+        "single-left-tilt",
+        "single-right-tilt",
+    ] {
+        let ex = method(&loud, name)["other_side_excess_pct"]
+            .as_f64()
+            .unwrap();
+        assert!(ex > 15.0, "{name}: excess {ex} %");
+    }
+    let ex = method(&loud, "fused")["other_side_excess_pct"]
+        .as_f64()
+        .unwrap();
+    assert!(ex.abs() < 15.0, "fused excess {ex} %");
+}
+
+#[test]
+fn bad_flags_exit_2() {
+    for args in [
+        &["whatif", "--muck", "800:0:50"][..],
+        &["whatif", "--methods", "triple"],
+        &["whatif", "--trials", "0"],
+        &["whatif", "--noise-feed-mm", "-1"],
+        &["whatif", "--pattern", "/nonexistent.ron"],
+    ] {
+        jumbo().args(args).assert().code(2);
+    }
+}
