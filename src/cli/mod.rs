@@ -49,7 +49,7 @@ enum Command {
     /// Draw a pattern's face as SVG.
     Render(render::RenderArgs),
     /// What-if: Monte Carlo of positioning and hole error over muck, tilt and sensor noise.
-    Whatif(whatif_args::WhatifArgs),
+    Whatif(Box<whatif_args::WhatifArgs>),
 }
 
 /// Parses the command line, runs the subcommand and maps the outcome to an exit code.
