@@ -50,7 +50,9 @@ pub fn nominal_scenario() -> Scenario {
 
 /// IK settings for the hole targets: the rig's planning margins, tolerances tight enough
 /// that a noise-free what-if is exact to 1e-6 mm, and no null-space refinement (the feed's
-/// roll about its own axis does not move the hole).
+/// roll about its own axis does not move the hole), and 4 Halton seeds after the warm start
+/// instead of 32: an unreachable hole costs every seed, and the warm start from the nominal
+/// pose finds every reachable one (the zero-noise tests drill the same holes either way).
 pub fn hole_ik_options(rig: &Rig) -> IkOptions {
     IkOptions {
         margin_rad: rig.planning.ik_margin_deg.to_radians(),
@@ -58,6 +60,7 @@ pub fn hole_ik_options(rig: &Rig) -> IkOptions {
         tol_position_mm: 1e-9,
         tol_angle_rad: 1e-12,
         refine_iterations: 0,
+        extra_seeds: 4,
         ..IkOptions::default()
     }
 }
