@@ -221,81 +221,109 @@ fn static_clearance(
     ik: &IkOptions,
     targets: &mut [[Target; 2]],
 ) -> Result<Posed, PlanError> {
-    let mut posed = Vec::with_capacity(targets.len());
+    use rayon::prelude::*;
     let alternatives = Side::BOTH.map(|side| alternative_preferences(req.rig, side));
-    for (h, pair) in targets.iter_mut().enumerate() {
-        let mut row: [Option<(PosedBoom, f64)>; 2] = [None, None];
-        for (k, side) in Side::BOTH.into_iter().enumerate() {
-            let Ok(q) = pair[k] else { continue };
-            let p = model.pose(side, &q)?;
-            let c = model.worst(&p, None);
-            if c.is_clear() {
-                row[k] = Some((p, c.distance_mm));
-                continue;
-            }
-            let task = hole_task(req.rig, &req.carriage_in_face, &holes[h], side);
-            let mut found = None;
-            for pref in &alternatives[k] {
-                if let Ok(q2) = solve_target(req.rig, side, &task, Some(pref), ik) {
-                    let p2 = model.pose(side, &q2)?;
-                    let c2 = model.worst(&p2, None);
-                    if c2.is_clear() {
-                        found = Some((q2, p2, c2.distance_mm));
-                        break;
-                    }
-                }
-            }
-            match found {
-                Some((q2, p2, d)) => {
-                    pair[k] = Ok(q2);
-                    row[k] = Some((p2, d));
-                }
-                None => pair[k] = Err(format!("{side} boom: too close, {c}")),
-            }
+    // Holes in parallel, each touching only its own pair of targets; collected in order.
+    targets
+        .par_iter_mut()
+        .enumerate()
+        .map(|(h, pair)| hole_clearance(model, req, &holes[h], ik, &alternatives, pair))
+        .collect()
+}
+
+/// [`static_clearance`] for one hole.
+fn hole_clearance(
+    model: &ClearanceModel,
+    req: &PlanRequest,
+    hole: &PlacedHole,
+    ik: &IkOptions,
+    alternatives: &[Vec<JointVector>; 2],
+    pair: &mut [Target; 2],
+) -> Result<[Option<(PosedBoom, f64)>; 2], PlanError> {
+    let mut row: [Option<(PosedBoom, f64)>; 2] = [None, None];
+    for (k, side) in Side::BOTH.into_iter().enumerate() {
+        let Ok(q) = pair[k] else { continue };
+        let p = model.pose(side, &q)?;
+        let c = model.worst(&p, None);
+        if c.is_clear() {
+            row[k] = Some((p, c.distance_mm));
+            continue;
         }
-        // If neither boom can drill the hole now, explain the one that was not diagnosed.
-        if pair.iter().all(|t| t.is_err()) {
-            for (k, side) in Side::BOTH.into_iter().enumerate() {
-                if needs_diagnosis(&pair[k]) {
-                    pair[k] = solve_target(
-                        req.rig,
-                        side,
-                        &hole_task(req.rig, &req.carriage_in_face, &holes[h], side),
-                        None,
-                        ik,
-                    );
+        let task = hole_task(req.rig, &req.carriage_in_face, hole, side);
+        let mut found = None;
+        for pref in &alternatives[k] {
+            if let Ok(q2) = solve_target(req.rig, side, &task, Some(pref), ik) {
+                let p2 = model.pose(side, &q2)?;
+                let c2 = model.worst(&p2, None);
+                if c2.is_clear() {
+                    found = Some((q2, p2, c2.distance_mm));
+                    break;
                 }
             }
         }
-        posed.push(row);
+        match found {
+            Some((q2, p2, d)) => {
+                pair[k] = Ok(q2);
+                row[k] = Some((p2, d));
+            }
+            None => pair[k] = Err(format!("{side} boom: too close, {c}")),
+        }
     }
-    Ok(posed)
+    // If neither boom can drill the hole now, explain the one that was not diagnosed.
+    if pair.iter().all(|t| t.is_err()) {
+        for (k, side) in Side::BOTH.into_iter().enumerate() {
+            if needs_diagnosis(&pair[k]) {
+                pair[k] = solve_target(
+                    req.rig,
+                    side,
+                    &hole_task(req.rig, &req.carriage_in_face, hole, side),
+                    None,
+                    ik,
+                );
+            }
+        }
+    }
+    Ok(row)
 }
 
 /// Boom-to-boom distances of every (left hole, right hole) pair, and the pairs closer than
 /// the margin.
 fn conflicts(model: &ClearanceModel, posed: &Posed) -> (Vec<Conflict>, Vec<Vec<f64>>) {
+    use rayon::prelude::*;
     let n = posed.len();
-    let mut out = Vec::new();
-    let mut dist = vec![vec![f64::INFINITY; n]; n];
-    for a in 0..n {
-        let Some((pl, _)) = &posed[a][0] else {
-            continue;
-        };
-        for b in 0..n {
-            if a == b {
-                continue;
-            }
-            let Some((pr, _)) = &posed[b][1] else {
-                continue;
+    // One row per left hole, in parallel; rows come back in order, so the result does not
+    // depend on the thread count.
+    let rows: Vec<Vec<(f64, bool)>> = (0..n)
+        .into_par_iter()
+        .map(|a| {
+            let mut row = vec![(f64::INFINITY, true); n];
+            let Some((pl, _)) = &posed[a][0] else {
+                return row;
             };
-            let c = model.boom_to_boom(pl, pr);
-            dist[a][b] = c.distance_mm;
-            if !c.is_clear() {
+            for (b, cell) in row.iter_mut().enumerate() {
+                if a == b {
+                    continue;
+                }
+                if let Some((pr, _)) = &posed[b][1] {
+                    let c = model.boom_to_boom(pl, pr);
+                    *cell = (c.distance_mm, c.is_clear());
+                }
+            }
+            row
+        })
+        .collect();
+    let mut out = Vec::new();
+    for (a, row) in rows.iter().enumerate() {
+        for (b, &(_, clear)) in row.iter().enumerate() {
+            if !clear {
                 out.push(Conflict { left: a, right: b });
             }
         }
     }
+    let dist = rows
+        .into_iter()
+        .map(|r| r.into_iter().map(|(d, _)| d).collect())
+        .collect();
     (out, dist)
 }
 
