@@ -12,6 +12,8 @@ pub mod clearance;
 pub mod collars;
 pub mod depth;
 pub mod file;
+pub mod moves;
+pub mod pairs;
 pub mod pipeline;
 pub mod sequence;
 pub mod settings;

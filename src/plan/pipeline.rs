@@ -15,7 +15,7 @@ use std::time::Instant;
 
 use nalgebra::{Point3, Vector3};
 
-use super::clearance::{ClearanceError, ClearanceModel, FacePlane, PosedBoom};
+use super::clearance::{ClearanceError, ClearanceModel, FacePlane};
 use super::collars::{PlacedHole, place};
 use super::depth::{
     DepthError, DepthInput, DepthOutcome, DepthPlan, DepthProblem, HoleInput, assemble, compensate,
@@ -23,13 +23,13 @@ use super::depth::{
 use super::file::{
     FaceRecord, PLAN_SCHEMA, PlanFile, PlanSummary, PlannedHole, Unplanned, pose_rows,
 };
+use super::moves::motion_clashes;
+use super::pairs::{Posed, conflicts, static_clearance};
 use super::sequence::{
     BoomMoves, Conflict, HoleTimes, Instance, Schedule, ScheduleError, TimingError, solve,
 };
 use super::settings::PlanningSettings;
-use super::targets::{
-    Target, alternative_preferences, hole_task, joint_targets, needs_diagnosis, solve_target,
-};
+use super::targets::{Target, joint_targets};
 use crate::face::Face;
 use crate::ik::IkOptions;
 use crate::kinematics::Pose;
@@ -207,126 +207,6 @@ pub fn plan(req: &PlanRequest) -> Result<Planned, PlanError> {
     })
 }
 
-/// A posed configuration and its clearance to rock and carriage, per (hole, boom).
-type Posed = Vec<[Option<(PosedBoom, f64)>; 2]>;
-
-/// Poses every reachable (hole, boom) pair. A configuration too close to rock or carriage
-/// is re-solved with the feed turned to other sides of the hole
-/// ([`alternative_preferences`]); if none clears, the pair becomes unreachable with the
-/// clearance as its reason.
-fn static_clearance(
-    model: &ClearanceModel,
-    req: &PlanRequest,
-    holes: &[PlacedHole],
-    ik: &IkOptions,
-    targets: &mut [[Target; 2]],
-) -> Result<Posed, PlanError> {
-    use rayon::prelude::*;
-    let alternatives = Side::BOTH.map(|side| alternative_preferences(req.rig, side));
-    // Holes in parallel, each touching only its own pair of targets; collected in order.
-    targets
-        .par_iter_mut()
-        .enumerate()
-        .map(|(h, pair)| hole_clearance(model, req, &holes[h], ik, &alternatives, pair))
-        .collect()
-}
-
-/// [`static_clearance`] for one hole.
-fn hole_clearance(
-    model: &ClearanceModel,
-    req: &PlanRequest,
-    hole: &PlacedHole,
-    ik: &IkOptions,
-    alternatives: &[Vec<JointVector>; 2],
-    pair: &mut [Target; 2],
-) -> Result<[Option<(PosedBoom, f64)>; 2], PlanError> {
-    let mut row: [Option<(PosedBoom, f64)>; 2] = [None, None];
-    for (k, side) in Side::BOTH.into_iter().enumerate() {
-        let Ok(q) = pair[k] else { continue };
-        let p = model.pose(side, &q)?;
-        let c = model.worst(&p, None);
-        if c.is_clear() {
-            row[k] = Some((p, c.distance_mm));
-            continue;
-        }
-        let task = hole_task(req.rig, &req.carriage_in_face, hole, side);
-        let mut found = None;
-        for pref in &alternatives[k] {
-            if let Ok(q2) = solve_target(req.rig, side, &task, Some(pref), ik) {
-                let p2 = model.pose(side, &q2)?;
-                let c2 = model.worst(&p2, None);
-                if c2.is_clear() {
-                    found = Some((q2, p2, c2.distance_mm));
-                    break;
-                }
-            }
-        }
-        match found {
-            Some((q2, p2, d)) => {
-                pair[k] = Ok(q2);
-                row[k] = Some((p2, d));
-            }
-            None => pair[k] = Err(format!("{side} boom: too close, {c}")),
-        }
-    }
-    // If neither boom can drill the hole now, explain the one that was not diagnosed.
-    if pair.iter().all(|t| t.is_err()) {
-        for (k, side) in Side::BOTH.into_iter().enumerate() {
-            if needs_diagnosis(&pair[k]) {
-                pair[k] = solve_target(
-                    req.rig,
-                    side,
-                    &hole_task(req.rig, &req.carriage_in_face, hole, side),
-                    None,
-                    ik,
-                );
-            }
-        }
-    }
-    Ok(row)
-}
-
-/// Boom-to-boom distances of every (left hole, right hole) pair, and the pairs closer than
-/// the margin.
-fn conflicts(model: &ClearanceModel, posed: &Posed) -> (Vec<Conflict>, Vec<Vec<f64>>) {
-    use rayon::prelude::*;
-    let n = posed.len();
-    // One row per left hole, in parallel; rows come back in order, so the result does not
-    // depend on the thread count.
-    let rows: Vec<Vec<(f64, bool)>> = (0..n)
-        .into_par_iter()
-        .map(|a| {
-            let mut row = vec![(f64::INFINITY, true); n];
-            let Some((pl, _)) = &posed[a][0] else {
-                return row;
-            };
-            for (b, cell) in row.iter_mut().enumerate() {
-                if a == b {
-                    continue;
-                }
-                if let Some((pr, _)) = &posed[b][1] {
-                    let c = model.boom_to_boom(pl, pr);
-                    *cell = (c.distance_mm, c.is_clear());
-                }
-            }
-            row
-        })
-        .collect();
-    let mut out = Vec::new();
-    for (a, row) in rows.iter().enumerate() {
-        for (b, &(_, clear)) in row.iter().enumerate() {
-            if !clear {
-                out.push(Conflict { left: a, right: b });
-            }
-        }
-    }
-    let dist = rows
-        .into_iter()
-        .map(|r| r.into_iter().map(|(d, _)| d).collect())
-        .collect();
-    (out, dist)
-}
-
 fn instance(
     req: &PlanRequest,
     holes: &[PlacedHole],
@@ -382,68 +262,6 @@ fn instance(
         moves: [left, right],
         conflicts,
     })
-}
-
-/// A move that comes closer than a margin.
-struct MotionClash {
-    /// The message for the plan.
-    text: String,
-}
-
-/// Moves between consecutive holes (and from the start) checked against rock, carriage and
-/// the other boom's configurations drilled meanwhile.
-fn motion_clashes(
-    model: &ClearanceModel,
-    req: &PlanRequest,
-    schedule: &Schedule,
-    targets: &[[Target; 2]],
-    step_mm: f64,
-) -> Result<Vec<MotionClash>, PlanError> {
-    let mut clashes = Vec::new();
-    for (k, side) in Side::BOTH.into_iter().enumerate() {
-        let mut mine: Vec<_> = schedule.holes.iter().filter(|h| h.boom == side).collect();
-        mine.sort_by_key(|h| h.order);
-        let mut from = req.park[k];
-        let mut from_end = 0.0;
-        let mut from_hole: Option<usize> = None;
-        for h in mine {
-            let Ok(to) = targets[h.hole][k] else { continue };
-            let name =
-                |o: Option<usize>| o.map_or("start".to_string(), |i| schedule_id(schedule, i));
-            // Rock and carriage first, then each of the other boom's holes drilled meanwhile.
-            let mut checks: Vec<(Option<usize>, Option<PosedBoom>)> = vec![(None, None)];
-            for o in schedule
-                .holes
-                .iter()
-                .filter(|o| o.boom != side && o.start_s < h.start_s && o.end_s > from_end)
-            {
-                if let Ok(q) = &targets[o.hole][1 - k] {
-                    checks.push((Some(o.hole), Some(model.pose(side.other(), q)?)));
-                }
-            }
-            for (_, posed) in &checks {
-                let m = model.motion(side, &from, &to, posed.as_ref(), step_mm)?;
-                if !m.is_clear() {
-                    let c = m.clash.map_or(m.worst.1, |c| c.1);
-                    let text = format!("{side} boom moving {} -> {}: {c}", name(from_hole), h.id);
-                    clashes.push(MotionClash { text });
-                    break;
-                }
-            }
-            from = to;
-            from_end = h.end_s;
-            from_hole = Some(h.hole);
-        }
-    }
-    Ok(clashes)
-}
-
-fn schedule_id(schedule: &Schedule, hole: usize) -> String {
-    schedule
-        .holes
-        .iter()
-        .find(|h| h.hole == hole)
-        .map_or_else(|| format!("#{hole}"), |h| h.id.clone())
 }
 
 #[allow(clippy::too_many_arguments)]
