@@ -138,7 +138,8 @@ pub fn print_table(
 /// The other-side excess as `NN%`, or `-` when both sides are exact (a ratio of rounding).
 fn excess(s: &MethodSummary) -> String {
     if s.collar_positioning_mm.mean > 1e-3 && s.other_side_excess_pct.is_finite() {
-        format!("{:.0}%", s.other_side_excess_pct)
+        // `+ 0.0` turns a rounded −0 into 0.
+        format!("{:.0}%", s.other_side_excess_pct.round() + 0.0)
     } else {
         "-".into()
     }
