@@ -156,3 +156,60 @@ fn bad_flags_exit_2() {
         jumbo().args(args).assert().code(2);
     }
 }
+
+/// Fig. 13 at the paper's parking: the single-boom method's far (right) side is worse than its
+/// positioning side, the dual and fused methods' two sides alike.
+#[test]
+fn fig13_far_side_excess_for_single_left_and_none_for_dual() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = assert_cmd::Command::cargo_bin("jumbo")
+        .unwrap()
+        .args([
+            "whatif",
+            "--muck",
+            "400",
+            "--muck-diff",
+            "0",
+            "--methods",
+            "dual,fused,single-left",
+            "--paper-figures",
+        ])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let csv = std::fs::read_to_string(dir.path().join("fig13.csv")).unwrap();
+    let mean = |method: &str, half: &str| {
+        let v: Vec<f64> = csv
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').collect::<Vec<_>>())
+            .filter(|f| f[0] == method && f[3] == half)
+            .map(|f| f[4].parse().unwrap())
+            .collect();
+        assert!(!v.is_empty(), "{method} {half}");
+        v.iter().sum::<f64>() / v.len() as f64
+    };
+    let excess = |m: &str| mean(m, "right") / mean(m, "left") - 1.0;
+    assert!(
+        excess("single-left") > 0.3,
+        "single-left excess {}",
+        excess("single-left")
+    );
+    assert!(
+        excess("dual").abs() < 0.15,
+        "dual excess {}",
+        excess("dual")
+    );
+    assert!(
+        excess("fused").abs() < 0.15,
+        "fused excess {}",
+        excess("fused")
+    );
+    let svg = std::fs::read_to_string(dir.path().join("fig13.svg")).unwrap();
+    assert!(svg.contains("Fig. 13"));
+}

@@ -8,14 +8,17 @@ use indicatif::{ProgressBar, ProgressStyle};
 use jumbo::locate::Inputs;
 use jumbo::rig::Side;
 use jumbo::whatif::{
-    Axis, Context, NoiseModel, SweepSpec, TrackGeometry, summarise, sweep, theta_sweep,
+    Axis, Context, NoiseModel, SweepSpec, TrackGeometry, hole_errors, paper_parking, summarise,
+    sweep, theta_sweep,
 };
 
 use super::error::CliError;
 use super::inputs::load;
 use super::pattern_file::{load as load_pattern, load_text};
 use super::whatif_args::WhatifArgs;
-use super::whatif_report::{csv, figures, muck_plot, print_table, summary_json};
+use super::whatif_report::{
+    csv, fig13_csv, fig13_svg, figures, muck_plot, print_table, summary_json,
+};
 use super::write::write_atomic;
 
 /// The default pattern, shared with `jumbo plan`.
@@ -95,6 +98,9 @@ pub fn run(a: &WhatifArgs) -> Result<(), CliError> {
     }
     if let Some(dir) = &a.paper_figures {
         paper_figures(dir, &loaded)?;
+        let errors = hole_errors(&ctx, &paper_parking(), a.trials.max(50) as u64, a.seed);
+        write_atomic(&dir.join("fig13.csv"), &fig13_csv(&errors, pattern))?;
+        write_atomic(&dir.join("fig13.svg"), &fig13_svg(&errors))?;
     }
     let aimable = outcomes.iter().filter(|o| o.methods.is_ok()).count();
     if a.json {

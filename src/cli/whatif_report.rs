@@ -261,3 +261,57 @@ pub fn figures(points: &[ThetaPoint], theta_true: f64) -> Vec<(&'static str, Str
         ("fig12.csv", c12),
     ]
 }
+
+/// Fig. 13 as CSV: one row per method and hole.
+pub fn fig13_csv(errors: &[jumbo::whatif::HoleError], pattern: &jumbo::pattern::Pattern) -> String {
+    let mut out = String::from("method,hole,id,half,mean_collar_error_mm,trials_drilled\n");
+    for e in errors {
+        let id = pattern.holes.get(e.hole).map_or("", |h| h.id.as_str());
+        let _ = writeln!(
+            out,
+            "{},{},{},{},{:.3},{}",
+            e.method.name(),
+            e.hole,
+            id,
+            e.half,
+            e.mean_collar_error_mm,
+            e.drilled
+        );
+    }
+    out
+}
+
+/// Fig. 13 as SVG: as in the paper, the original method (single-left) against the dual
+/// method, plus fused: the collar error of every hole by hole number, one line per half of
+/// the face. The CSV has every method.
+pub fn fig13_svg(errors: &[jumbo::whatif::HoleError]) -> String {
+    let mut methods: Vec<_> = errors.iter().map(|e| e.method).collect();
+    methods.dedup();
+    let shown = ["single-left", "dual", "fused"];
+    methods.retain(|m| shown.contains(&m.name()));
+    let mut series = Vec::new();
+    for (k, m) in methods.iter().enumerate() {
+        for (j, half) in [jumbo::rig::Side::Left, jumbo::rig::Side::Right]
+            .into_iter()
+            .enumerate()
+        {
+            let points = errors
+                .iter()
+                .filter(|e| e.method == *m && e.half == half)
+                .map(|e| (e.hole as f64, e.mean_collar_error_mm))
+                .collect();
+            series.push(Series {
+                label: format!("{} ({} half)", m.name(), half),
+                points,
+                colour: PALETTE[(2 * k + j) % PALETTE.len()],
+            });
+        }
+    }
+    plot_svg(&LinePlot {
+        title: "Fig. 13: hole (collar) error per hole by side and method, at the paper's parking"
+            .into(),
+        x_label: "hole number in the pattern".into(),
+        y_label: "mean collar error, mm".into(),
+        series,
+    })
+}

@@ -25,7 +25,7 @@ pub use context::Context;
 pub use evaluate::{Estimate, MethodOutcome, ScenarioOutcome, SideErrors, run_scenario};
 pub use execute::{Belief, HoleOutcome, WarmStarts, execute};
 pub use method::WhatifMethod;
-pub use paper::{ThetaPoint, theta_sweep};
+pub use paper::{HoleError, ThetaPoint, hole_errors, paper_parking, theta_sweep};
 pub use sample::{Axis, SweepSpec};
 pub use scenario::{Scenario, TrackGeometry};
 pub use sensors::{NoiseModel, Sensed};
