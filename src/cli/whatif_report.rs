@@ -9,7 +9,7 @@ use serde_json::json;
 
 use super::whatif_args::WhatifArgs;
 
-const HEADER: &str = "scenario,method,muck_mm,muck_left_minus_right_mm,muck_front_minus_back_mm,park_distance_mm,yaw_deg,e_true_mm,left_ahead_mm,roll_deg,pitch_deg,status,h_true_mm,e_est_mm,h_est_mm,e_error_mm,h_error_mm,pose_error_mm,pose_error_deg,collar_pos_mean_mm,collar_pos_p95_mm,collar_pos_max_mm,collar_other_mean_mm,collar_other_p95_mm,collar_other_max_mm,bottom_pos_mean_mm,bottom_pos_p95_mm,bottom_pos_max_mm,bottom_other_mean_mm,bottom_other_p95_mm,bottom_other_max_mm,drilled,unreachable";
+const HEADER: &str = "scenario,method,muck_mm,muck_left_minus_right_mm,muck_front_minus_back_mm,park_distance_mm,yaw_deg,e_true_mm,left_ahead_mm,roll_deg,pitch_deg,status,h_true_mm,e_est_mm,h_est_mm,e_error_mm,h_error_mm,pose_error_mm,pose_error_deg,collar_pos_mean_mm,collar_pos_p95_mm,collar_pos_max_mm,collar_other_mean_mm,collar_other_p95_mm,collar_other_max_mm,bottom_pos_mean_mm,bottom_pos_p95_mm,bottom_pos_max_mm,bottom_other_mean_mm,bottom_other_p95_mm,bottom_other_max_mm,drilled,unreachable,clearance_violations";
 
 /// A number with `d` decimals, empty when it is not finite.
 fn num(v: f64, d: usize) -> String {
@@ -54,7 +54,7 @@ pub fn csv(outcomes: &[ScenarioOutcome], methods: &[WhatifMethod]) -> String {
         let h_true = num(s.muck_mm, 3);
         let Ok(ms) = &o.methods else {
             for &m in methods {
-                let _ = writeln!(out, "{},aim-failed,{h_true}{}", lead(m), ",".repeat(20));
+                let _ = writeln!(out, "{},aim-failed,{h_true}{}", lead(m), ",".repeat(21));
             }
             continue;
         };
@@ -64,7 +64,7 @@ pub fn csv(outcomes: &[ScenarioOutcome], methods: &[WhatifMethod]) -> String {
                     out,
                     "{},locate-failed,{h_true}{}",
                     lead(m.method),
-                    ",".repeat(20)
+                    ",".repeat(21)
                 );
                 continue;
             };
@@ -72,7 +72,7 @@ pub fn csv(outcomes: &[ScenarioOutcome], methods: &[WhatifMethod]) -> String {
             let drilled = m.holes.len() - m.unreachable;
             let _ = writeln!(
                 out,
-                "{},ok,{h_true},{},{},{},{},{},{},{},{},{},{},{drilled},{}",
+                "{},ok,{h_true},{},{},{},{},{},{},{},{},{},{},{drilled},{},{}",
                 lead(m.method),
                 num(est.e_mm, 3),
                 num(est.h_mm, 3),
@@ -84,7 +84,8 @@ pub fn csv(outcomes: &[ScenarioOutcome], methods: &[WhatifMethod]) -> String {
                 spread_cells(&e.collar_other),
                 spread_cells(&e.bottom_positioning),
                 spread_cells(&e.bottom_other),
-                m.unreachable
+                m.unreachable,
+                m.clearance_violations
             );
         }
     }
@@ -104,7 +105,7 @@ pub fn print_table(
         a.seed, a.noise_encoder_deg, a.noise_feed_mm, a.noise_tilt_deg
     );
     println!(
-        "  {:<18} {:>6} {:>14} {:>14} {:>16} {:>16} {:>14} {:>8} {:>7}",
+        "  {:<18} {:>6} {:>14} {:>14} {:>16} {:>16} {:>14} {:>8} {:>7} {:>7}",
         "method",
         "ok",
         "|dE| mean/p95",
@@ -113,12 +114,13 @@ pub fn print_table(
         "collar oth m/p95",
         "bottom pos/oth",
         "excess",
-        "unreach"
+        "unreach",
+        "too near"
     );
     let pair = |a: f64, b: f64| format!("{:.1}/{:.1}", a, b);
     for s in summary {
         println!(
-            "  {:<18} {:>6} {:>14} {:>14} {:>16} {:>16} {:>14} {:>8} {:>7.1}",
+            "  {:<18} {:>6} {:>14} {:>14} {:>16} {:>16} {:>14} {:>8} {:>7.1} {:>7.1}",
             s.method.name(),
             s.located,
             pair(s.e_error_mm.mean, s.e_error_mm.p95),
@@ -127,11 +129,12 @@ pub fn print_table(
             pair(s.collar_other_mm.mean, s.collar_other_mm.p95),
             pair(s.bottom_positioning_mm.mean, s.bottom_other_mm.mean),
             excess(s),
-            s.unreachable_mean
+            s.unreachable_mean,
+            s.clearance_violations_mean
         );
     }
     println!(
-        "  errors in mm; \"pos\" is the positioning boom's half of the face (left half for dual/fused); excess = other-side mean collar error over the positioning side's (the paper: 94 %)"
+        "  errors in mm; \"pos\" is the positioning boom's half of the face (left half for dual/fused); excess = other-side mean collar error over the positioning side's (the paper: 94 %); unreach = holes per scenario no boom reaches from the estimate; too near = drilled holes per scenario whose configuration, where the rig really stands, is closer to rock or carriage than the margins"
     );
 }
 
@@ -172,6 +175,7 @@ pub fn summary_json(
                 "bottom_other_mm": spread_json(&s.bottom_other_mm),
                 "other_side_excess_pct": if s.other_side_excess_pct.is_finite() { json!(s.other_side_excess_pct) } else { json!(null) },
                 "unreachable_mean": s.unreachable_mean,
+                "clearance_violations_mean": s.clearance_violations_mean,
             })
         })
         .collect();

@@ -39,6 +39,9 @@ pub struct MethodOutcome {
     pub errors: SideErrors,
     /// Holes neither boom can reach from the estimated pose.
     pub unreachable: usize,
+    /// Drilled holes whose configuration, where the rig really stands, comes closer to the
+    /// rock or the carriage than the rig's margins.
+    pub clearance_violations: usize,
 }
 
 /// A method's estimate and how far it is from the truth.
@@ -122,6 +125,7 @@ pub fn run_method(
         holes: Vec::new(),
         errors: side_errors(&[], method),
         unreachable: 0,
+        clearance_violations: 0,
     };
     let loc = match locate(&inputs, &method.locate_method(sensed)) {
         Ok(l) => l,
@@ -156,6 +160,7 @@ pub fn run_method(
     });
     out.holes = execute(ctx.rig, ctx.pattern, &belief, &ctx.warm, &ctx.ik);
     out.unreachable = out.holes.iter().filter(|h| h.boom.is_none()).count();
+    out.clearance_violations = clearance_violations(ctx, &belief, &out.holes);
     out.errors = side_errors(&out.holes, method);
     out
 }
@@ -181,4 +186,29 @@ pub fn side_errors(holes: &[HoleOutcome], method: WhatifMethod) -> SideErrors {
         bottom_positioning: spread(&pick(true, false)),
         bottom_other: spread(&pick(false, false)),
     }
+}
+
+/// How many drilled configurations, at the true pose against the true face, come closer to
+/// rock or carriage than the rig's margins (a model that cannot be built counts none).
+fn clearance_violations(ctx: &Context, b: &Belief, holes: &[HoleOutcome]) -> usize {
+    use crate::plan::clearance::ClearanceModel;
+    use crate::plan::pipeline::face_plane;
+    let Ok(model) = ClearanceModel::new(
+        ctx.rig,
+        &ctx.rig.planning.clearance,
+        &ctx.site.profile,
+        &face_plane(&b.true_face),
+        &b.true_pose,
+    ) else {
+        return 0;
+    };
+    holes
+        .iter()
+        .filter_map(|h| Some((h.boom?, h.joints?)))
+        .filter(|(side, q)| {
+            model
+                .pose(*side, q)
+                .is_ok_and(|p| !model.worst(&p, None).is_clear())
+        })
+        .count()
 }

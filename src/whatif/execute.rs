@@ -61,6 +61,8 @@ pub struct HoleOutcome {
     pub collar_error_mm: f64,
     /// Distance between the drilled and the design hole bottom, mm.
     pub bottom_error_mm: f64,
+    /// The joints the boom drilled it with.
+    pub joints: Option<JointVector>,
 }
 
 /// The pose and face the planner believes, and the truth.
@@ -128,6 +130,7 @@ fn execute_hole(
         boom: None,
         collar_error_mm: f64::NAN,
         bottom_error_mm: f64::NAN,
+        joints: None,
     };
     for side in [half, half.other()] {
         let task = hole_task(rig, pattern, i, side, &b.estimated_pose, &b.estimated_face);
@@ -147,6 +150,7 @@ fn execute_hole(
         let drilled = b.true_face.intersect(bit, axis).unwrap_or(bit);
         let design = b.true_face.intersect(p, u).unwrap_or(p);
         outcome.boom = Some(side);
+        outcome.joints = Some(out.joints);
         outcome.collar_error_mm = (drilled - design).norm();
         outcome.bottom_error_mm = ((drilled + axis * length) - (design + u * length)).norm();
         break;

@@ -65,6 +65,8 @@ pub struct MethodSummary {
     pub other_side_excess_pct: f64,
     /// Mean number of unreachable holes per located scenario.
     pub unreachable_mean: f64,
+    /// Mean number of drilled holes per located scenario too close to rock or carriage.
+    pub clearance_violations_mean: f64,
 }
 
 /// The per-method summary of `outcomes`, in the order of `methods`.
@@ -76,7 +78,7 @@ pub fn summarise(outcomes: &[ScenarioOutcome], methods: &[WhatifMethod]) -> Vec<
             let mut e = Vec::new();
             let mut h = Vec::new();
             let mut cols: [Vec<f64>; 4] = Default::default();
-            let (mut failed, mut unreachable) = (0, 0usize);
+            let (mut failed, mut unreachable, mut violations) = (0, 0usize, 0usize);
             for o in outcomes {
                 let Ok(ms) = &o.methods else {
                     continue;
@@ -90,6 +92,7 @@ pub fn summarise(outcomes: &[ScenarioOutcome], methods: &[WhatifMethod]) -> Vec<
                 e.push((est.e_mm - s.offset_mm).abs());
                 h.push((est.h_mm - s.muck_mm).abs());
                 unreachable += m.unreachable;
+                violations += m.clearance_violations;
                 for hole in m.holes.iter().filter(|x| x.boom.is_some()) {
                     let pos = usize::from(hole.half != method.positioning_side());
                     cols[pos].push(hole.collar_error_mm);
@@ -111,6 +114,7 @@ pub fn summarise(outcomes: &[ScenarioOutcome], methods: &[WhatifMethod]) -> Vec<
                 other_side_excess_pct: 100.0
                     * (collar_other_mm.mean / collar_positioning_mm.mean - 1.0),
                 unreachable_mean: unreachable as f64 / e.len().max(1) as f64,
+                clearance_violations_mean: violations as f64 / e.len().max(1) as f64,
             }
         })
         .collect()
