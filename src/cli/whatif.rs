@@ -5,7 +5,6 @@
 use std::io::IsTerminal;
 
 use indicatif::{ProgressBar, ProgressStyle};
-use jumbo::locate::Inputs;
 use jumbo::rig::Side;
 use jumbo::whatif::{
     Axis, Context, NoiseModel, SweepSpec, TrackGeometry, hole_errors, paper_parking, summarise,
@@ -113,13 +112,7 @@ pub fn run(a: &WhatifArgs) -> Result<(), CliError> {
 
 /// Figs. 11-12 from the observation's readings: θ_L over ±10° in 0.5° steps.
 fn paper_figures(dir: &std::path::Path, loaded: &super::inputs::Loaded) -> Result<(), CliError> {
-    let inputs = Inputs {
-        rig: &loaded.rig,
-        site: &loaded.site,
-        left: loaded.obs.left_readings(),
-        right: loaded.obs.right_readings(),
-        survey: None,
-    };
+    let inputs = super::pose::inputs(loaded);
     let thetas: Vec<f64> = (-20..=20).map(|k| (0.5 * k as f64).to_radians()).collect();
     let (theta_true, points) =
         theta_sweep(&inputs, Side::Left, &thetas).map_err(CliError::input)?;

@@ -128,16 +128,9 @@ impl Profile {
         if x.abs() > half {
             return None;
         }
-        Some(match *self {
-            Profile::Rect { height_mm, .. } => height_mm,
-            Profile::Arch {
-                width_mm,
-                height_mm,
-                wall_mm,
-            } => {
-                let (r, yc) = arch_circle(width_mm, height_mm - wall_mm);
-                wall_mm + yc + (r * r - x * x).max(0.0).sqrt()
-            }
+        Some(match self.arch_circle() {
+            None => self.height(),
+            Some((centre_y, r)) => centre_y + (r * r - x * x).max(0.0).sqrt(),
         })
     }
 
