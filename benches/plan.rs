@@ -400,6 +400,7 @@ fn measure(paper: &Paper, name: &str, pattern: &Pattern, park: &[JointVector; 2]
         ik_s: med(&|t| t.ik_s),
         clearance_s: med(&|t| t.clearance_s),
         sequence_s: med(&|t| t.sequence_s),
+        timeline_s: med(&|t| t.timeline_s),
         motion_s: med(&|t| t.motion_s),
     };
     let total_s = median(runs.iter().map(|r| r.0).collect());
@@ -595,7 +596,7 @@ fn margin_what_if(paper: &Paper, name: &str, pattern: &Pattern, park: &[JointVec
 
 fn print_table(rows: &[Row]) {
     println!(
-        "{:<14} {:>5} {:>7} {:>8} {:>8} {:>9} {:>9} {:>8} {:>8} {:>9} {:>10} {:>9} {:>6} {:>8} {:>9}",
+        "{:<14} {:>5} {:>7} {:>8} {:>8} {:>9} {:>9} {:>8} {:>8} {:>8} {:>9} {:>10} {:>9} {:>6} {:>8} {:>9}",
         "case",
         "holes",
         "planned",
@@ -604,6 +605,7 @@ fn print_table(rows: &[Row]) {
         "clear ms",
         "seq ms",
         "(solve)",
+        "tline ms",
         "motn ms",
         "total ms",
         "makespan s",
@@ -615,7 +617,7 @@ fn print_table(rows: &[Row]) {
     for r in rows {
         let t = &r.times;
         println!(
-            "{:<14} {:>5} {:>7} {:>8.2} {:>8.2} {:>9.2} {:>9.2} {:>8.2} {:>8.2} {:>9.2} {:>10.1} {:>9.1} {:>6.2} {:>8} {:>9}",
+            "{:<14} {:>5} {:>7} {:>8.2} {:>8.2} {:>9.2} {:>9.2} {:>8.2} {:>8.2} {:>8.2} {:>9.2} {:>10.1} {:>9.1} {:>6.2} {:>8} {:>9}",
             r.name,
             r.holes,
             r.planned,
@@ -624,6 +626,7 @@ fn print_table(rows: &[Row]) {
             1e3 * t.clearance_s,
             1e3 * t.sequence_s,
             1e3 * r.solve_s,
+            1e3 * t.timeline_s,
             1e3 * t.motion_s,
             1e3 * r.total_s,
             r.makespan_s,
@@ -644,7 +647,7 @@ fn print_table(rows: &[Row]) {
         let ratio = |f: fn(&Row) -> f64| f(b) / f(a);
         println!(
             "{} -> {}: total x{:.1}, depth x{:.1}, IK x{:.1}, clearance x{:.1}, sequencing x{:.1}, \
-             motion x{:.1}",
+             timeline x{:.1}, motion x{:.1}",
             a.name,
             b.name,
             ratio(|r| r.total_s),
@@ -652,6 +655,7 @@ fn print_table(rows: &[Row]) {
             ratio(|r| r.times.ik_s),
             ratio(|r| r.times.clearance_s),
             ratio(|r| r.times.sequence_s),
+            ratio(|r| r.times.timeline_s),
             ratio(|r| r.times.motion_s),
         );
     }

@@ -161,7 +161,66 @@ fn dumped_problems_replay_to_the_same_answer() {
     let schedule =
         jumbo::plan::sequence::solve(&instance, &jumbo::plan::sequence::SearchSettings::default())
             .unwrap();
-    assert!((schedule.makespan_s - plan.summary.makespan_s).abs() < 1e-6);
+    assert!((schedule.makespan_s - plan.summary.drilling_apart_s).abs() < 1e-6);
+    let timeline: jumbo::plan::sequence::safe::TimelineProblem = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("dump/timeline.json")).unwrap(),
+    )
+    .unwrap();
+    match timeline.solve() {
+        jumbo::plan::sequence::safe::SafeOutcome::Timed(t) => {
+            assert!((t.makespan_s - plan.summary.makespan_s).abs() < 1e-6)
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn check_rejects_a_boom_that_waits_where_the_other_boom_then_works() {
+    // Drilling intervals stay apart; only the wait after drilling is stretched over a
+    // conflicting hole of the other boom, so only the timeline replay can see it.
+    let dir = tempfile::tempdir().unwrap();
+    let (path, _) = default_plan(&dir);
+    let plan = read_plan(&path);
+    let instance: jumbo::plan::sequence::Instance = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("dump/schedule.json")).unwrap(),
+    )
+    .unwrap();
+    let index = |id: &str| instance.holes.iter().position(|h| h.id == id).unwrap();
+    let conflicting = |l: &str, r: &str| {
+        instance
+            .conflicts
+            .iter()
+            .any(|c| c.left == index(l) && c.right == index(r))
+    };
+    use jumbo::rig::Side;
+    let mut found = None;
+    for (k, side) in Side::BOTH.into_iter().enumerate() {
+        let last = plan
+            .holes
+            .iter()
+            .enumerate()
+            .filter(|(_, h)| h.boom == side)
+            .max_by_key(|(_, h)| h.order);
+        let Some((a, ha)) = last else { continue };
+        for (b, hb) in plan.holes.iter().enumerate() {
+            let pair = if k == 0 {
+                conflicting(&ha.id, &hb.id)
+            } else {
+                conflicting(&hb.id, &ha.id)
+            };
+            if hb.boom != side && hb.start_s >= ha.end_s && pair {
+                found = Some((k, a, b));
+            }
+        }
+    }
+    let (k, a, b) = found.expect("a boom's last hole conflicting with a later hole of the other");
+    let mut bad = plan.clone();
+    let stretch = bad.holes[b].start_s + 1.0 - bad.holes[a].depart_s;
+    bad.holes[a].depart_s += stretch;
+    bad.park_times_s[k][1] += stretch;
+    let err = check_fails_with(&dir, &bad, "are too close");
+    assert!(err.contains(&format!("at {}", plan.holes[a].id)), "{err}");
+    assert!(!err.contains("drilled at the same time"), "{err}");
 }
 
 fn check_fails_with(dir: &tempfile::TempDir, plan: &PlanFile, want: &str) -> String {

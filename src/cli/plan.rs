@@ -136,8 +136,11 @@ fn dump(dir: &std::path::Path, planned: &Planned) -> Result<(), CliError> {
         .map_err(|e| CliError::Failed(e.to_string()))?;
     let schedule = serde_json::to_string_pretty(&planned.schedule_instance)
         .map_err(|e| CliError::Failed(e.to_string()))?;
+    let timeline = serde_json::to_string_pretty(&planned.timeline_problem)
+        .map_err(|e| CliError::Failed(e.to_string()))?;
     write_atomic(&dir.join("depth_qp.json"), &depth)?;
-    write_atomic(&dir.join("schedule.json"), &schedule)
+    write_atomic(&dir.join("schedule.json"), &schedule)?;
+    write_atomic(&dir.join("timeline.json"), &timeline)
 }
 
 /// The `--json` object of the plan issue.
@@ -149,7 +152,7 @@ pub fn plan_json(p: &PlanFile) -> serde_json::Value {
             json!({
                 "id": h.id, "kind": h.kind.name(), "boom": h.boom.name(), "order": h.order,
                 "joints": h.joints, "readings": h.readings, "collar": h.collar_mm, "direction": h.direction,
-                "length_mm": h.length_mm, "start_s": h.start_s, "end_s": h.end_s, "clearance_mm": h.clearance_mm,
+                "length_mm": h.length_mm, "start_s": h.start_s, "end_s": h.end_s, "depart_s": h.depart_s, "clearance_mm": h.clearance_mm,
             })
         })
         .collect();
@@ -179,12 +182,16 @@ fn print_report(planned: &Planned, a: &PlanArgs) {
         100.0 * s.gap
     );
     println!(
-        "  the same orders without the conflicts would take {:.1} s: keeping close configurations apart costs {:.1} s",
-        planned.schedule.without_conflicts_s,
-        s.makespan_s - planned.schedule.without_conflicts_s
+        "  the same orders without the conflicts would take {:.1} s; keeping only drilling apart {:.1} s; keeping every stay and move apart (this plan) {:.1} s",
+        planned.schedule.without_conflicts_s, s.drilling_apart_s, s.makespan_s
+    );
+    let c = &s.conflicts;
+    println!(
+        "  conflicts kept apart: {} stay/stay, {} move/stay, {} move/move ({} binding); {} with a park, reported not enforced",
+        c.stay_stay, c.transit_stay, c.transit_transit, c.binding, c.park
     );
     println!(
-        "  utilisation: left {:.0} %, right {:.0} %; {} conflicting pairs kept apart; min clearance {:.0} mm",
+        "  utilisation: left {:.0} %, right {:.0} %; {} conflicting activity pairs; min clearance {:.0} mm",
         100.0 * s.utilisation[0],
         100.0 * s.utilisation[1],
         s.conflicts_resolved,
@@ -203,11 +210,12 @@ fn print_report(planned: &Planned, a: &PlanArgs) {
     );
     let t = &planned.times;
     println!(
-        "  stages: depth {:.1} ms, IK {:.1} ms, clearance {:.1} ms, sequencing {:.1} ms, motion checks {:.1} ms",
+        "  stages: depth {:.1} ms, IK {:.1} ms, clearance {:.1} ms, sequencing {:.1} ms, timeline {:.1} ms, motion checks {:.1} ms",
         t.depth_s * 1e3,
         t.ik_s * 1e3,
         t.clearance_s * 1e3,
         t.sequence_s * 1e3,
+        t.timeline_s * 1e3,
         t.motion_s * 1e3
     );
     for u in &s.unreachable {

@@ -3,11 +3,13 @@
 //! It recomputes everything from the file and the rig alone: forward kinematics of every
 //! target against its collar and direction, the ranges, the readings, the drill and move
 //! times, the order of each boom's holes, and the clearance of every configuration to rock
-//! and carriage and of every pair drilled at the same time. It never trusts a number the
-//! planner wrote when it can recompute it.
+//! and carriage and of every pair drilled at the same time; then it replays both booms'
+//! whole rounds, moves and waits included ([`super::check_timeline`]). It never trusts a
+//! number the planner wrote when it can recompute it.
 
 use nalgebra::{Point3, Translation3, Vector3};
 
+use super::check_timeline::check_timeline;
 use super::clearance::ClearanceModel;
 use super::file::{PLAN_SCHEMA, PlanFile, PlannedHole, pose_from_rows};
 use super::pipeline::face_plane;
@@ -187,6 +189,7 @@ pub fn check(plan: &PlanFile, rig: &Rig, tol: &CheckTolerances) -> Vec<CheckFail
         }
     }
     check_sequences(plan, rig, settings, tol, &mut fail);
+    check_timeline(plan, rig, &model, tol, &mut fail);
     // Every pair of holes on different booms drilled at the same time must be clear.
     for (a, ha) in plan.holes.iter().enumerate() {
         for (b, hb) in plan.holes.iter().enumerate().skip(a + 1) {

@@ -10,7 +10,7 @@ use crate::rig::Side;
 use crate::site::Profile;
 
 /// The plan file's schema version; `check` refuses any other.
-pub const PLAN_SCHEMA: u32 = 1;
+pub const PLAN_SCHEMA: u32 = 2;
 
 /// A whole plan.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -33,6 +33,9 @@ pub struct PlanFile {
     /// Each boom's joints when the round starts (its laser-alignment configuration):
     /// θ1..θ5 in degrees, d6 in mm; left then right.
     pub park_joints: [[f64; 6]; 2],
+    /// Per boom (left, right): when it leaves its park configuration and when it is back
+    /// there after its last hole, s.
+    pub park_times_s: [[f64; 2]; 2],
     /// Planned holes in the order they start.
     pub holes: Vec<PlannedHole>,
     /// Totals and what could not be planned.
@@ -75,8 +78,12 @@ pub struct PlannedHole {
     pub start_s: f64,
     /// Planned end of drilling (retracted), s.
     pub end_s: f64,
+    /// When the boom leaves this configuration for its next one (or for park), s. Between
+    /// `end_s` and `depart_s` it waits here; the move onwards starts at `depart_s`.
+    pub depart_s: f64,
     /// Smallest clearance of this configuration to the rock, the carriage and the other
-    /// boom's configurations drilled at the same time, mm.
+    /// boom's hole configurations while this boom stands here (moves meanwhile are kept
+    /// clear by the timeline, with certified sampling), mm.
     pub clearance_mm: f64,
 }
 
@@ -100,18 +107,40 @@ pub struct PlanSummary {
     pub lower_bound_s: f64,
     /// (makespan − bound) / bound.
     pub gap: f64,
+    /// The search's makespan when only drilling intervals are kept apart, s: the difference
+    /// to `makespan_s` is what keeping waits and moves apart costs.
+    pub drilling_apart_s: f64,
     /// Fraction of the makespan each boom spends drilling, left then right.
     pub utilisation: [f64; 2],
-    /// Conflicting pairs (too close to drill at the same time) the schedule keeps apart.
+    /// Activity pairs of the two booms (standing or moving too close) kept apart in time.
     pub conflicts_resolved: usize,
+    /// The same, by kind.
+    pub conflicts: ConflictSummary,
     /// The smallest clearance of any planned configuration, mm.
     pub min_clearance_mm: f64,
     /// Largest |distance| of a hole bottom from the target plane (less overdrill), mm.
     pub flatness_mm: f64,
     /// Holes no boom can drill.
     pub unreachable: Vec<Unplanned>,
-    /// Moves between consecutive holes that come closer than a margin (reported, not fixed).
+    /// Moves that come closer to rock or carriage than a margin (reported: timing cannot
+    /// fix them).
     pub motion_warnings: Vec<String>,
+}
+
+/// Activity pairs of the two booms that the timeline keeps apart in time, by kind.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename = "Conflicts")]
+pub struct ConflictSummary {
+    /// Both booms standing at holes.
+    pub stay_stay: usize,
+    /// One boom at park.
+    pub park: usize,
+    /// One boom moving, the other standing at a hole.
+    pub transit_stay: usize,
+    /// Both moving (conservative: their swept volumes come within the margin).
+    pub transit_transit: usize,
+    /// Of all of them, those where one activity starts exactly when the other ends.
+    pub binding: usize,
 }
 
 /// A pose as rows.

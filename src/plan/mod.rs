@@ -4,10 +4,12 @@
 //! chooses hole lengths so that the next face comes out flat (a Clarabel QP), [`targets`]
 //! solves joint targets, [`clearance`] measures how close booms, carriage and rock come
 //! (parry3d), [`sequence`] assigns and orders the holes (search around a Clarabel timing
-//! LP). [`pipeline`] runs them in order, [`file`] is the plan file the rig loads, and
+//! LP), [`timeline`] times the chosen orders so that no stay or move of one boom comes
+//! too close to the other's. [`pipeline`] runs them in order, [`file`] is the plan file the rig loads, and
 //! [`check`] re-verifies a plan independently of the planner.
 
 pub mod check;
+pub mod check_timeline;
 pub mod clearance;
 pub mod collars;
 pub mod depth;
@@ -18,3 +20,4 @@ pub mod pipeline;
 pub mod sequence;
 pub mod settings;
 pub mod targets;
+pub mod timeline;

@@ -1,12 +1,17 @@
-//! Motion stage of the plan: each boom's moves between consecutive holes (and from its start
-//! configuration) checked by dense joint-space sampling against rock, carriage and the other
-//! boom's configurations drilled meanwhile. Clashes are reported, not resolved.
+//! Motion stage of the plan: every move of the timeline (park → first hole, hole → hole,
+//! last hole → park) checked by certified joint-space sampling against rock and carriage.
+//! The other boom is not this stage's business: the timeline already keeps every move apart
+//! from whatever the other boom does meanwhile. A move too close to rock or carriage cannot be
+//! fixed by timing, so it is reported, not resolved.
 
-use super::clearance::{ClearanceModel, PosedBoom};
+use rayon::prelude::*;
+
+use super::clearance::ClearanceModel;
 use super::pipeline::{PlanError, PlanRequest};
-use super::sequence::Schedule;
+use super::sequence::Instance;
 use super::targets::Target;
-use crate::rig::Side;
+use super::timeline::{Timeline, activity_name};
+use crate::rig::{JointVector, Side};
 
 /// A move that comes closer than a margin.
 pub(crate) struct MotionClash {
@@ -14,58 +19,45 @@ pub(crate) struct MotionClash {
     pub(crate) text: String,
 }
 
-/// Moves between consecutive holes (and from the start) checked against rock, carriage and
-/// the other boom's configurations drilled meanwhile.
+/// Every move of `timeline` checked against rock and carriage.
 pub(crate) fn motion_clashes(
     model: &ClearanceModel,
     req: &PlanRequest,
-    schedule: &Schedule,
+    instance: &Instance,
+    timeline: &Timeline,
     targets: &[[Target; 2]],
     step_mm: f64,
 ) -> Result<Vec<MotionClash>, PlanError> {
-    let mut clashes = Vec::new();
-    for (k, side) in Side::BOTH.into_iter().enumerate() {
-        let mut mine: Vec<_> = schedule.holes.iter().filter(|h| h.boom == side).collect();
-        mine.sort_by_key(|h| h.order);
-        let mut from = req.park[k];
-        let mut from_end = 0.0;
-        let mut from_hole: Option<usize> = None;
-        for h in mine {
-            let Ok(to) = targets[h.hole][k] else { continue };
-            let name =
-                |o: Option<usize>| o.map_or("start".to_string(), |i| schedule_id(schedule, i));
-            // Rock and carriage first, then each of the other boom's holes drilled meanwhile.
-            let mut checks: Vec<(Option<usize>, Option<PosedBoom>)> = vec![(None, None)];
-            for o in schedule
-                .holes
-                .iter()
-                .filter(|o| o.boom != side && o.start_s < h.start_s && o.end_s > from_end)
-            {
-                if let Ok(q) = &targets[o.hole][1 - k] {
-                    checks.push((Some(o.hole), Some(model.pose(side.other(), q)?)));
-                }
+    let mut moves: Vec<(usize, usize, JointVector, JointVector)> = Vec::new();
+    for (k, order) in timeline.orders.iter().enumerate() {
+        let q = |i: usize| targets[order[i]][k].as_ref().ok().copied();
+        let m = order.len();
+        if m == 0 {
+            continue;
+        }
+        for i in 0..=m {
+            let from = if i == 0 { Some(req.park[k]) } else { q(i - 1) };
+            let to = if i == m { Some(req.park[k]) } else { q(i) };
+            if let (Some(a), Some(b)) = (from, to) {
+                // Activity 2i + 1 is the transit into position i.
+                moves.push((k, 2 * i + 1, a, b));
             }
-            for (_, posed) in &checks {
-                let m = model.motion(side, &from, &to, posed.as_ref(), step_mm)?;
-                if !m.is_clear() {
-                    let c = m.clash.map_or(m.worst.1, |c| c.1);
-                    let text = format!("{side} boom moving {} -> {}: {c}", name(from_hole), h.id);
-                    clashes.push(MotionClash { text });
-                    break;
-                }
-            }
-            from = to;
-            from_end = h.end_s;
-            from_hole = Some(h.hole);
         }
     }
-    Ok(clashes)
-}
-
-fn schedule_id(schedule: &Schedule, hole: usize) -> String {
-    schedule
-        .holes
-        .iter()
-        .find(|h| h.hole == hole)
-        .map_or_else(|| format!("#{hole}"), |h| h.id.clone())
+    let found: Vec<Option<MotionClash>> = moves
+        .par_iter()
+        .map(|(k, j, a, b)| -> Result<Option<MotionClash>, PlanError> {
+            let side = Side::BOTH[*k];
+            let m = model.motion(side, a, b, None, step_mm)?;
+            if m.is_clear() {
+                return Ok(None);
+            }
+            let c = m.clash.map_or(m.worst.1, |c| c.1);
+            let name = activity_name(&timeline.chains[*k], &timeline.orders[*k], instance, *j);
+            Ok(Some(MotionClash {
+                text: format!("{side} boom {name}: {c}"),
+            }))
+        })
+        .collect::<Result<_, _>>()?;
+    Ok(found.into_iter().flatten().collect())
 }

@@ -2,14 +2,15 @@
 //!
 //! collars on the located face → depth compensation (Clarabel QP) → joint targets for every
 //! (hole, boom) → static clearance (rock, carriage) and boom-to-boom conflicts (parry3d) →
-//! assignment and sequencing (search around a Clarabel timing LP) → motion checks → the plan
-//! file. Every stage's input problem is kept so that the binary can dump it for replay.
+//! assignment and sequencing (search around a Clarabel timing LP) → the safe timeline of the
+//! chosen orders → motion checks against rock and carriage → the plan file. Every stage's
+//! input problem is kept so that the binary can dump it for replay.
 //!
-//! What is guaranteed: every drilling configuration clears rock and carriage, and no two
-//! configurations drilled at the same time come closer than the boom-to-boom margin. Moves
-//! between holes are checked by dense joint-space sampling, but a clashing move is reported
-//! in the plan's `motion_warnings`, not yet resolved by the sequencer (whose conflicts are
-//! between drilling intervals only).
+//! What is guaranteed: every drilling configuration clears rock and carriage; and at no
+//! moment — drilling, waiting at a hole, standing at park or moving between them — does one
+//! boom come closer to the other than the boom-to-boom margin (moves by certified sampling,
+//! see [`super::timeline`]). A move that comes too close to rock or carriage cannot be fixed
+//! by timing; it is reported in the plan's `motion_warnings`.
 
 use std::time::Instant;
 
@@ -21,15 +22,18 @@ use super::depth::{
     DepthError, DepthInput, DepthOutcome, DepthPlan, DepthProblem, HoleInput, assemble, compensate,
 };
 use super::file::{
-    FaceRecord, PLAN_SCHEMA, PlanFile, PlanSummary, PlannedHole, Unplanned, pose_rows,
+    ConflictSummary, FaceRecord, PLAN_SCHEMA, PlanFile, PlanSummary, PlannedHole, Unplanned,
+    pose_rows,
 };
 use super::moves::motion_clashes;
 use super::pairs::{Posed, conflicts, static_clearance};
+use super::sequence::safe::TimelineProblem;
 use super::sequence::{
     BoomMoves, Conflict, HoleTimes, Instance, Schedule, ScheduleError, TimingError, solve,
 };
 use super::settings::PlanningSettings;
 use super::targets::{Target, joint_targets};
+use super::timeline::{Timeline, safe_timeline};
 use crate::face::Face;
 use crate::ik::IkOptions;
 use crate::kinematics::Pose;
@@ -68,7 +72,9 @@ pub struct StageTimes {
     pub clearance_s: f64,
     /// Assignment and sequencing.
     pub sequence_s: f64,
-    /// Motion checks.
+    /// Safe timeline: activity conflicts and their orientation.
+    pub timeline_s: f64,
+    /// Motion checks against rock and carriage.
     pub motion_s: f64,
 }
 
@@ -81,10 +87,14 @@ pub struct Planned {
     pub depth_problem: DepthProblem,
     /// The schedule instance (for `--dump-problem`).
     pub schedule_instance: Instance,
+    /// The timeline problem of the chosen orders (for `--dump-problem`).
+    pub timeline_problem: TimelineProblem,
     /// The depth stage's result.
     pub depth: DepthPlan,
-    /// The schedule.
+    /// The search's schedule, which keeps only drilling intervals apart.
     pub schedule: Schedule,
+    /// The safe timeline of its orders: what the plan file holds.
+    pub timeline: Timeline,
     /// Time per stage.
     pub times: StageTimes,
 }
@@ -107,6 +117,12 @@ pub enum PlanError {
     /// The schedule could not be built.
     #[error("sequencing: {0}")]
     Schedule(#[from] ScheduleError),
+    /// The chosen orders cannot be timed so that the booms keep apart.
+    #[error("{0}")]
+    Unsafe(String),
+    /// An invariant of the planner failed: a bug, reported rather than panicking.
+    #[error("planner: {0}")]
+    Internal(String),
 }
 
 /// The face plane for the clearance model: Z_G − dz_dx·X_G = z0, normal into the rock.
@@ -122,6 +138,24 @@ pub fn face_plane(face: &Face) -> FacePlane {
 pub fn target_z(face: &Face, site: &Site, round_mm: f64) -> f64 {
     let half = site.profile.width() / 2.0;
     face.z_at(half).max(face.z_at(-half)) + round_mm
+}
+
+/// Where the booms stand before their first hole and after their last (internal units):
+/// the rig file's `planning.stow_deg`, or by default each boom's laser-alignment joints
+/// (`alignment`).
+pub fn stow_joints(
+    rig: &Rig,
+    s: &PlanningSettings,
+    alignment: &[JointVector; 2],
+) -> [JointVector; 2] {
+    Side::BOTH.map(|side| {
+        let boom = rig.boom(side);
+        let k = usize::from(side == Side::Right);
+        match &s.stow_deg {
+            Some(user) => std::array::from_fn(|i| boom.joints[i].from_user(user[k][i])),
+            None => alignment[k],
+        }
+    })
 }
 
 fn depth_input(holes: &[PlacedHole], z_target: f64, s: &PlanningSettings) -> DepthInput {
@@ -141,6 +175,12 @@ fn depth_input(holes: &[PlacedHole], z_target: f64, s: &PlanningSettings) -> Dep
 
 /// Plans `req`.
 pub fn plan(req: &PlanRequest) -> Result<Planned, PlanError> {
+    // The round starts and ends with both booms at their park joints: the rig file's stow
+    // joints if it gives them, else the laser alignment.
+    let req = &PlanRequest {
+        park: stow_joints(req.rig, req.settings, &req.park),
+        ..*req
+    };
     let s = req.settings;
     let mut times = StageTimes::default();
     let face = Face::through_lasers(req.site.laser_left, req.site.laser_right, req.left_ahead_mm);
@@ -187,22 +227,55 @@ pub fn plan(req: &PlanRequest) -> Result<Planned, PlanError> {
     let schedule = solve(&instance, &s.search)?;
     times.sequence_s = t.elapsed().as_secs_f64();
 
-    // Moves are checked, and clashes reported; the sequencer keeps only the drilling
-    // configurations apart (see the module docs).
+    // The chosen orders are timed so that no stay or move of one boom comes closer to the
+    // other boom than the margin; moves are then checked against rock and carriage.
     let t = Instant::now();
-    let clashes = motion_clashes(&model, req, &schedule, &targets, s.motion_step_mm)?;
+    let timeline = match safe_timeline(&model, req, &instance, &schedule, &targets, &posed)? {
+        Ok(tl) => tl,
+        Err(reason) => return Err(PlanError::Unsafe(reason)),
+    };
+    times.timeline_s = t.elapsed().as_secs_f64();
+    let t = Instant::now();
+    let clashes = motion_clashes(
+        &model,
+        req,
+        &instance,
+        &timeline,
+        &targets,
+        s.motion_step_mm,
+    )?;
     times.motion_s = t.elapsed().as_secs_f64();
-    let warnings = clashes.into_iter().map(|c| c.text).collect();
+    let mut warnings: Vec<String> = clashes.into_iter().map(|c| c.text).collect();
+    warnings.extend(timeline.park_warnings.iter().cloned());
+    for (k, side) in Side::BOTH.into_iter().enumerate() {
+        let c = model.worst(&model.pose(side, &req.park[k])?, None);
+        if !c.is_clear() {
+            warnings.push(format!("{side} boom stowed: {c}"));
+        }
+    }
 
     let file = plan_file(
-        req, &face, &holes, &depth, &targets, &posed, &pair_mm, &schedule, warnings,
+        &FileParts {
+            req,
+            face: &face,
+            holes: &holes,
+            depth: &depth,
+            targets: &targets,
+            posed: &posed,
+            pair_mm: &pair_mm,
+            schedule: &schedule,
+            timeline: &timeline,
+        },
+        warnings,
     );
     Ok(Planned {
         file,
         depth_problem,
         schedule_instance: instance,
+        timeline_problem: timeline.problem(),
         depth,
         schedule,
+        timeline,
         times,
     })
 }
@@ -264,54 +337,75 @@ fn instance(
     })
 }
 
-#[allow(clippy::too_many_arguments)]
-fn plan_file(
-    req: &PlanRequest,
-    face: &Face,
-    holes: &[PlacedHole],
-    depth: &DepthPlan,
-    targets: &[[Target; 2]],
-    posed: &Posed,
-    pair_mm: &[Vec<f64>],
-    schedule: &Schedule,
-    motion_warnings: Vec<String>,
-) -> PlanFile {
+/// What the plan file is assembled from.
+struct FileParts<'a> {
+    req: &'a PlanRequest<'a>,
+    face: &'a Face,
+    holes: &'a [PlacedHole],
+    depth: &'a DepthPlan,
+    targets: &'a [[Target; 2]],
+    posed: &'a Posed,
+    pair_mm: &'a [Vec<f64>],
+    schedule: &'a Schedule,
+    timeline: &'a Timeline,
+}
+
+fn plan_file(parts: &FileParts, motion_warnings: Vec<String>) -> PlanFile {
+    let FileParts {
+        req,
+        face,
+        holes,
+        depth,
+        targets,
+        posed,
+        pair_mm,
+        schedule,
+        timeline,
+    } = *parts;
     let user = |side: Side, q: &JointVector| -> [f64; 6] {
         let boom = req.rig.boom(side);
         std::array::from_fn(|i| boom.joints[i].to_user(q[i]))
     };
-    let mut planned = Vec::with_capacity(schedule.holes.len());
+    let tl = &timeline.safe;
+    // (boom, hole, arrive, end of drilling, depart) of every scheduled hole.
+    let mut stays = Vec::new();
+    for (k, order) in timeline.orders.iter().enumerate() {
+        for (i, &h) in order.iter().enumerate() {
+            let arrive = tl.times[k][2 * i + 2];
+            let end = arrive + timeline.chains[k].drill_s[i];
+            stays.push((k, i, h, arrive, end, tl.times[k][2 * i + 3]));
+        }
+    }
+    let mut planned = Vec::with_capacity(stays.len());
     let mut min_clearance = f64::INFINITY;
-    for sh in &schedule.holes {
-        let k = usize::from(sh.boom == Side::Right);
-        let Ok(q) = targets[sh.hole][k] else { continue };
-        let mut clearance = posed[sh.hole][k].as_ref().map_or(f64::INFINITY, |p| p.1);
-        for o in schedule
-            .holes
-            .iter()
-            .filter(|o| o.boom != sh.boom && o.start_s < sh.end_s && o.end_s > sh.start_s)
-        {
-            let d = if k == 0 {
-                pair_mm[sh.hole][o.hole]
-            } else {
-                pair_mm[o.hole][sh.hole]
-            };
-            clearance = clearance.min(d);
+    let mut drilled = [0.0f64; 2];
+    for &(k, i, h, arrive, end, depart) in &stays {
+        let side = Side::BOTH[k];
+        let Ok(q) = targets[h][k] else { continue };
+        drilled[k] += end - arrive;
+        // Rock and carriage, and every configuration the other boom stands at meanwhile.
+        let mut clearance = posed[h][k].as_ref().map_or(f64::INFINITY, |p| p.1);
+        for &(_, _, o, oa, _, od) in stays.iter().filter(|s| s.0 != k) {
+            if oa < depart && od > arrive {
+                let d = if k == 0 { pair_mm[h][o] } else { pair_mm[o][h] };
+                clearance = clearance.min(d);
+            }
         }
         min_clearance = min_clearance.min(clearance);
-        let h = &holes[sh.hole];
+        let hole = &holes[h];
         planned.push(PlannedHole {
-            id: h.id.clone(),
-            kind: h.kind,
-            boom: sh.boom,
-            order: sh.order,
-            joints: user(sh.boom, &q),
-            readings: req.rig.boom(sh.boom).readings_from_joints(&q),
-            collar_mm: h.collar_in_face_mm.into(),
-            direction: h.direction_in_face.into(),
-            length_mm: depth.holes[sh.hole].length_mm,
-            start_s: sh.start_s,
-            end_s: sh.end_s,
+            id: hole.id.clone(),
+            kind: hole.kind,
+            boom: side,
+            order: i,
+            joints: user(side, &q),
+            readings: req.rig.boom(side).readings_from_joints(&q),
+            collar_mm: hole.collar_in_face_mm.into(),
+            direction: hole.direction_in_face.into(),
+            length_mm: depth.holes[h].length_mm,
+            start_s: arrive,
+            end_s: end,
+            depart_s: depart,
             clearance_mm: clearance,
         });
     }
@@ -324,6 +418,17 @@ fn plan_file(
             reason: u.reasons.join("; "),
         })
         .collect();
+    let ms = tl.makespan_s;
+    let lb = schedule.lower_bound.best_s;
+    let park_s = |k: usize| {
+        let t = &tl.times[k];
+        if timeline.chains[k].holes() == 0 {
+            [0.0, 0.0]
+        } else {
+            [t[1], t[t.len() - 1]]
+        }
+    };
+    let c = &timeline.counts;
     PlanFile {
         schema: PLAN_SCHEMA,
         rig_id: req.rig.id.clone(),
@@ -336,13 +441,22 @@ fn plan_file(
             user(Side::Left, &req.park[0]),
             user(Side::Right, &req.park[1]),
         ],
+        park_times_s: [park_s(0), park_s(1)],
         holes: planned,
         summary: PlanSummary {
-            makespan_s: schedule.makespan_s,
-            lower_bound_s: schedule.lower_bound.best_s,
-            gap: schedule.gap,
-            utilisation: [schedule.booms[0].utilisation, schedule.booms[1].utilisation],
-            conflicts_resolved: schedule.conflicts_resolved,
+            makespan_s: ms,
+            lower_bound_s: lb,
+            gap: if lb > 0.0 { (ms - lb) / lb } else { 0.0 },
+            drilling_apart_s: schedule.makespan_s,
+            utilisation: drilled.map(|d| if ms > 0.0 { d / ms } else { 0.0 }),
+            conflicts_resolved: c.total(),
+            conflicts: ConflictSummary {
+                stay_stay: c.stay_stay,
+                park: c.park,
+                transit_stay: c.transit_stay,
+                transit_transit: c.transit_transit,
+                binding: tl.stats.binding,
+            },
             min_clearance_mm: if min_clearance.is_finite() {
                 min_clearance
             } else {

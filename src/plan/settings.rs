@@ -26,6 +26,10 @@ pub struct PlanningSettings {
     pub motion_step_mm: f64,
     /// Effort of the assignment and sequencing search.
     pub search: SearchSettings,
+    /// Joints each boom (left, right) is stowed at before its first hole and after its
+    /// last, θ1..θ5 in degrees and d6 in mm. `None`: the reference joints with the base
+    /// swung outward and the feed retracted ([`super::pipeline::stow_joints`]).
+    pub stow_deg: Option<[[f64; 6]; 2]>,
 }
 
 impl Default for PlanningSettings {
@@ -38,6 +42,7 @@ impl Default for PlanningSettings {
             ik_margin_mm: 5.0,
             motion_step_mm: super::clearance::DEFAULT_MOTION_STEP_MM,
             search: SearchSettings::default(),
+            stow_deg: None,
         }
     }
 }

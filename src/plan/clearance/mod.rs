@@ -5,7 +5,8 @@
 //! section); [`name`] names the solids; [`solid`] is one convex solid and the signed distance
 //! of two; [`boom_solids`] places a boom's solids along its D-H chain; [`rock`] is the tunnel
 //! as half-spaces; [`model`] runs the static queries for one carriage pose; [`motion`]
-//! checks a move by conservative sampling in joint space. A clearance violation is an
+//! checks a move by conservative sampling in joint space; [`sweep`] boxes solids at a
+//! configuration and over a move for conservative pruning. A clearance violation is an
 //! outcome ([`Clearance::is_clear`]), never an error; [`ClearanceError`] is for bad input.
 
 pub mod boom_solids;
@@ -15,6 +16,7 @@ pub mod motion;
 pub mod name;
 pub mod rock;
 mod solid;
+pub mod sweep;
 
 pub use boom_solids::PosedBoom;
 pub use geometry::{
@@ -25,6 +27,7 @@ pub use model::{Clearance, ClearanceModel};
 pub use motion::{DEFAULT_MOTION_STEP_MM, MotionBound, MotionClearance};
 pub use name::{BoomPart, RockSurface, SolidName};
 pub use rock::{ARCH_CHORDS, FacePlane};
+pub use sweep::{Aabb, BoomBoxes};
 
 /// Why a clearance model or query could not be set up.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -109,13 +109,45 @@ impl ClearanceModel {
         if !(step_mm.is_finite() && step_mm > 0.0) {
             return Err(ClearanceError::Step(step_mm));
         }
+        self.motion_by(side, from, to, step_mm, |posed| self.worst(posed, other))
+    }
+
+    /// Checks the move of the `side` boom from `from` to `to` against the other boom standing
+    /// at `other` only (not rock or carriage): what the sequencer needs to decide whether a
+    /// transit may overlap in time with the other boom's stay at a configuration.
+    pub fn motion_vs_boom(
+        &self,
+        side: Side,
+        from: &JointVector,
+        to: &JointVector,
+        other: &PosedBoom,
+        step_mm: f64,
+    ) -> Result<MotionClearance, ClearanceError> {
+        if !(step_mm.is_finite() && step_mm > 0.0) {
+            return Err(ClearanceError::Step(step_mm));
+        }
+        self.motion_by(side, from, to, step_mm, |posed| {
+            self.boom_to_boom(posed, other)
+        })
+    }
+
+    /// The sampling loop of [`Self::motion`], with `query` giving the clearance of one posed
+    /// configuration.
+    fn motion_by(
+        &self,
+        side: Side,
+        from: &JointVector,
+        to: &JointVector,
+        step_mm: f64,
+        query: impl Fn(&PosedBoom) -> Clearance,
+    ) -> Result<MotionClearance, ClearanceError> {
         let bound = match side {
             Side::Left => &self.bound_left,
             Side::Right => &self.bound_right,
         };
         let at = |t: f64| -> Result<Clearance, ClearanceError> {
             let q: JointVector = std::array::from_fn(|i| from[i] + t * (to[i] - from[i]));
-            Ok(self.worst(&self.pose(side, &q)?, other))
+            Ok(query(&self.pose(side, &q)?))
         };
         let end = at(1.0)?;
         let mut prev = (0.0, at(0.0)?);

@@ -1,0 +1,161 @@
+//! Boxes around a boom's solids, at one configuration and swept along a move, for cheap
+//! conservative answers to "can these two ever come within the margin?".
+//!
+//! A [`BoomBoxes`] holds one axis-aligned box (in {C}) per solid (arm, head, feed, drill),
+//! from the solids' support functions, so it contains the solid exactly. A swept box set for
+//! the straight joint-space move from `from` to `to` is the union of the boxes at samples
+//! t_0 = 0 < … < t_n = 1 spaced so that no point of the solids travels more than `step_mm`
+//! between neighbours (the [`MotionBound`] M: t_{i+1} − t_i ≤ step_mm ÷ M), inflated by
+//! step_mm ÷ 2: a point at t between two samples is within M·min(t − t_i, t_{i+1} − t) ≤
+//! step_mm ÷ 2 of where it is at one of them, so the inflated union holds the whole sweep.
+//!
+//! Two box sets are *apart* when every solid pair's boxes are at least that pair's margin
+//! apart ([`ClearanceModel::boxes_apart`]); the gap between boxes is a lower bound on the
+//! gap between what they hold, so apart boxes prove clearance, and boxes that are not apart
+//! prove nothing (the caller then checks exactly, or treats the pair as a conflict).
+
+use parry3d_f64::math::Vector;
+
+use super::ClearanceError;
+use super::boom_solids::PosedBoom;
+use super::model::ClearanceModel;
+use super::motion::MotionBound;
+use crate::rig::{JointVector, Side};
+
+/// An axis-aligned box in {C}, mm.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Aabb {
+    /// Least x, y, z.
+    pub min: [f64; 3],
+    /// Greatest x, y, z.
+    pub max: [f64; 3],
+}
+
+impl Aabb {
+    /// The smallest box holding both.
+    pub fn union(&self, other: &Aabb) -> Aabb {
+        Aabb {
+            min: std::array::from_fn(|k| self.min[k].min(other.min[k])),
+            max: std::array::from_fn(|k| self.max[k].max(other.max[k])),
+        }
+    }
+
+    /// The box grown by `by_mm` on every side.
+    pub fn inflated(&self, by_mm: f64) -> Aabb {
+        Aabb {
+            min: self.min.map(|v| v - by_mm),
+            max: self.max.map(|v| v + by_mm),
+        }
+    }
+
+    /// Euclidean gap between the boxes, mm (0 when they touch or overlap).
+    pub fn gap_mm(&self, other: &Aabb) -> f64 {
+        (0..3)
+            .map(|k| {
+                let g = (other.min[k] - self.max[k]).max(self.min[k] - other.max[k]);
+                g.max(0.0).powi(2)
+            })
+            .sum::<f64>()
+            .sqrt()
+    }
+}
+
+/// One box per solid of a boom (arm, head, feed, drill), at a configuration or over a move.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BoomBoxes {
+    /// Which boom.
+    pub side: Side,
+    /// Arm, head, feed, drill.
+    pub boxes: [Aabb; 4],
+}
+
+impl BoomBoxes {
+    /// The exact boxes of `posed`'s solids.
+    pub fn of(posed: &PosedBoom) -> BoomBoxes {
+        let axes = [Vector::X, Vector::Y, Vector::Z];
+        let boxes = posed.solids().map(|s| Aabb {
+            min: std::array::from_fn(|k| -s.support(-axes[k])),
+            max: std::array::from_fn(|k| s.support(axes[k])),
+        });
+        BoomBoxes {
+            side: posed.side(),
+            boxes,
+        }
+    }
+
+    fn union(&self, other: &BoomBoxes) -> BoomBoxes {
+        BoomBoxes {
+            side: self.side,
+            boxes: std::array::from_fn(|i| self.boxes[i].union(&other.boxes[i])),
+        }
+    }
+}
+
+impl ClearanceModel {
+    /// Boxes holding the `side` boom's solids over the whole straight move `from` → `to`,
+    /// sampled every `step_mm` of travel (see the module docs for why this is conservative).
+    pub fn swept_boxes(
+        &self,
+        side: Side,
+        from: &JointVector,
+        to: &JointVector,
+        step_mm: f64,
+    ) -> Result<BoomBoxes, ClearanceError> {
+        if !(step_mm.is_finite() && step_mm > 0.0) {
+            return Err(ClearanceError::Step(step_mm));
+        }
+        let bound: &MotionBound = match side {
+            Side::Left => &self.bound_left,
+            Side::Right => &self.bound_right,
+        };
+        let travel = bound.travel_mm(from, to);
+        let samples = (travel / step_mm).ceil().max(1.0) as usize;
+        let mut out = BoomBoxes::of(&self.pose(side, from)?);
+        for i in 1..=samples {
+            let t = i as f64 / samples as f64;
+            let q: JointVector = std::array::from_fn(|j| from[j] + t * (to[j] - from[j]));
+            out = out.union(&BoomBoxes::of(&self.pose(side, &q)?));
+        }
+        let grow = if travel > 0.0 { step_mm / 2.0 } else { 0.0 };
+        Ok(BoomBoxes {
+            side,
+            boxes: out.boxes.map(|b| b.inflated(grow)),
+        })
+    }
+
+    /// Whether every solid pair of `a` and `b` (boxes of the two booms) is at least its
+    /// boom-to-boom margin apart, which proves that whatever the boxes hold keeps clear.
+    pub fn boxes_apart(&self, a: &BoomBoxes, b: &BoomBoxes) -> bool {
+        let m = &self.geometry.margins;
+        (0..4).all(|i| {
+            (0..4).all(|j| {
+                let margin = if i == 0 && j == 0 {
+                    m.arm_to_arm_mm
+                } else {
+                    m.boom_to_boom_mm
+                };
+                a.boxes[i].gap_mm(&b.boxes[j]) >= margin
+            })
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gap_between_boxes() {
+        let a = Aabb {
+            min: [0.0; 3],
+            max: [1.0; 3],
+        };
+        let b = Aabb {
+            min: [4.0, 5.0, 0.5],
+            max: [6.0, 6.0, 2.0],
+        };
+        assert!((a.gap_mm(&b) - 5.0).abs() < 1e-12);
+        assert_eq!(a.gap_mm(&a.inflated(1.0)), 0.0);
+        assert_eq!(a.union(&b).max, [6.0, 6.0, 2.0]);
+    }
+}
