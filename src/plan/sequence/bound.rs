@@ -11,12 +11,37 @@
 //! - half of Σ_h min_k w_k(h), with the two largest savings min_k v_k − min_k w_k taken
 //!   (two booms, one first hole each), shared equally at best (`half_work_s`).
 //!
-//! These hold for every sequence; the cost of conflicts is reported separately by comparing
-//! the schedule with the same orders with conflicts dropped.
+//! These ignore conflicts. `conflict_s` does not: it is the larger of the clique bound
+//! ([`super::clique`]: holes that can never drill at the same time are drilled one after
+//! another) and, when the instance is small enough, the overlap LP ([`super::overlap_lp`]:
+//! how much of the two booms' drilling can overlap at best). Both use only "conflicting
+//! pairs never drill at the same time", so they hold under stricter conflict semantics too.
+//!
+//! These hold for every sequence; the cost of conflicts is also reported by comparing the
+//! schedule with the same orders with conflicts dropped.
 
 use serde::{Deserialize, Serialize};
 
+use super::clique::clique_bound;
 use super::model::{BOOMS, Problem};
+use super::overlap_lp::{OverlapLp, overlap_lp};
+
+/// Largest overlap LP (t-variables) that [`lower_bound`] solves; above it only the clique
+/// bound is used.
+pub const MAX_LP_CELLS: usize = 2500;
+
+/// Which conflict-aware bound gave `conflict_s`.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ConflictBound {
+    /// No hole is reachable (or the bound predates this field).
+    #[default]
+    None,
+    /// The greedy clique (the LP was too large, failed, or was no better).
+    Clique,
+    /// The overlap LP.
+    Lp,
+}
 
 /// The makespan bounds, s; `best_s` is their maximum.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -29,6 +54,18 @@ pub struct LowerBound {
     pub exclusive_s: f64,
     /// Σ_h min_k w_k(h) ÷ 2.
     pub half_work_s: f64,
+    /// The conflict-aware bound: max of the clique bound and the overlap LP.
+    #[serde(default)]
+    pub conflict_s: f64,
+    /// Which of the two gave `conflict_s`.
+    #[serde(default)]
+    pub conflict_method: ConflictBound,
+    /// Holes in the clique.
+    #[serde(default)]
+    pub clique_holes: usize,
+    /// t-variables of the overlap LP (built or not; 0 without reachable holes).
+    #[serde(default)]
+    pub lp_cells: usize,
 }
 
 /// (w_k(h), v_k(h)) for every boom and hole (infinite where k cannot reach h).
@@ -91,10 +128,30 @@ pub fn lower_bound(p: &Problem) -> LowerBound {
         .map(|k| exclusive[k] + exclusive_saving[k])
         .fold(0.0, f64::max);
     let half_work_s = (total + saved) / 2.0;
+    let clique = clique_bound(p);
+    let (mut conflict_s, mut conflict_method) = if clique.holes.is_empty() {
+        (0.0, ConflictBound::None)
+    } else {
+        (clique.value_s, ConflictBound::Clique)
+    };
+    let lp_cells = match overlap_lp(p, &wv, MAX_LP_CELLS) {
+        OverlapLp::Solved { value_s, cells } => {
+            if value_s > conflict_s {
+                (conflict_s, conflict_method) = (value_s, ConflictBound::Lp);
+            }
+            cells
+        }
+        OverlapLp::TooLarge { cells } => cells,
+        OverlapLp::Failed { .. } => 0,
+    };
     LowerBound {
-        best_s: single.max(exclusive_s).max(half_work_s),
+        best_s: single.max(exclusive_s).max(half_work_s).max(conflict_s),
         single_hole_s: single,
         exclusive_s,
         half_work_s,
+        conflict_s,
+        conflict_method,
+        clique_holes: clique.holes.len(),
+        lp_cells,
     }
 }

@@ -6,10 +6,12 @@
 //! the planner fills from IK and clearance and that `--dump-problem` writes as JSON.
 //! [`solve`] searches ([`construct`], [`search`], [`orient`]) with candidates timed exactly
 //! and fast ([`decode`], [`longest_path`]); Clarabel solves the final timing LP ([`lp`]) as a
-//! cross-check; [`bound`] says how far from optimal the result can be. [`timing`] turns rig
+//! cross-check; [`bound`] says how far from optimal the result can be, with conflicts
+//! counted by [`clique`] and [`overlap_lp`]. [`timing`] turns rig
 //! constants into drill and move times.
 
 pub mod bound;
+pub mod clique;
 pub mod construct;
 pub mod decode;
 pub mod delta;
@@ -18,13 +20,14 @@ pub mod lp;
 pub mod model;
 pub mod order;
 pub mod orient;
+pub mod overlap_lp;
 pub mod report;
 pub mod search;
 pub mod solve;
 pub mod synthetic;
 pub mod timing;
 
-pub use bound::LowerBound;
+pub use bound::{ConflictBound, LowerBound};
 pub use model::{BoomMoves, Conflict, HoleTimes, Instance, InstanceError};
 pub use order::{Sequence, SequenceError};
 pub use report::{BoomUse, LpCheck, Schedule, ScheduledHole, SearchReport, UnreachableHole};
