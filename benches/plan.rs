@@ -560,13 +560,18 @@ fn explain(paper: &Paper, name: &str, pattern: &Pattern, planned: &Planned) {
     let sch = &planned.schedule;
     println!(
         "{name}: makespan {:.1} s, without conflicts {:.1} s, bound {:.1} s (single hole {:.1}, \
-         exclusive {:.1}, half work {:.1}); {} conflicts resolved, {} binding",
+         exclusive {:.1}, half work {:.1}, conflicts {:.1} by {:?} ({}-hole clique, {} LP \
+         cells)); {} conflicts resolved, {} binding",
         sch.makespan_s,
         sch.without_conflicts_s,
         sch.lower_bound.best_s,
         sch.lower_bound.single_hole_s,
         sch.lower_bound.exclusive_s,
         sch.lower_bound.half_work_s,
+        sch.lower_bound.conflict_s,
+        sch.lower_bound.conflict_method,
+        sch.lower_bound.clique_holes,
+        sch.lower_bound.lp_cells,
         sch.conflicts_resolved,
         sch.conflicts_binding
     );

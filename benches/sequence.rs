@@ -1,11 +1,13 @@
 //! Assignment and sequencing on synthetic instances of 50, 100, 200 and 400 holes with 5 %
 //! conflicts among near neighbours (and 50 and 400 holes with 30 %): the time of `solve` (construction, local search,
-//! orientation, Clarabel cross-check), and, printed once per size, the makespan against the
-//! lower bound.
+//! orientation, Clarabel cross-check), of the lower bound alone (clique and overlap LP
+//! included), and, printed once per size, the makespan against the lower bound.
 //!
 //! Run with `cargo bench --bench sequence`.
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use jumbo::plan::sequence::bound::lower_bound;
+use jumbo::plan::sequence::model::Problem;
 use jumbo::plan::sequence::{SearchSettings, SyntheticSpec, solve, synthetic};
 
 fn sequence(c: &mut Criterion) {
@@ -60,6 +62,16 @@ fn sequence(c: &mut Criterion) {
             &instance,
             |b, inst| b.iter(|| solve(inst, &no_lp)),
         );
+        if let Ok(p) = Problem::new(&instance) {
+            let b = lower_bound(&p);
+            println!(
+                "{name}: conflict bound {:.1} s by {:?} ({}-hole clique, {} LP cells)",
+                b.conflict_s, b.conflict_method, b.clique_holes, b.lp_cells
+            );
+            group.bench_with_input(BenchmarkId::new("lower_bound", &name), &p, |bch, p| {
+                bch.iter(|| lower_bound(p))
+            });
+        }
     }
     group.finish();
 }

@@ -27,8 +27,10 @@ use super::model::{BOOMS, Problem};
 use super::overlap_lp::{OverlapLp, overlap_lp};
 
 /// Largest overlap LP (t-variables) that [`lower_bound`] solves; above it only the clique
-/// bound is used.
-pub const MAX_LP_CELLS: usize = 2500;
+/// bound is used. The default pattern needs 112 (about 0.6 ms); Clarabel takes 5-10 ms at
+/// 500-900, more than the rest of a 50-hole search, and on the synthetic patterns of that
+/// size the LP adds less than 0.01 % to half the work.
+pub const MAX_LP_CELLS: usize = 500;
 
 /// Which conflict-aware bound gave `conflict_s`.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]

@@ -27,7 +27,7 @@
 //! boom reaches, and vice versa) is compatible with everything, so all such holes of a side
 //! share one aggregated row; summing rows 3 over them is still implied by any schedule, so
 //! the aggregate is still a relaxation. Cells are then (conflicted left holes + 2) ×
-//! (conflicted right holes + 2); above `max_cells` the LP is skipped.
+//! (conflicted right holes + 2) at most; above `max_cells` the LP is skipped.
 //!
 //! The value returned is min(primal, dual objective) minus a 1e-7 relative margin (ten times
 //! Clarabel's default relative gap tolerance), so that the solver's tolerances cannot lift it
@@ -130,13 +130,16 @@ pub fn overlap_lp(p: &Problem, wv: &[Vec<(f64, f64)>; BOOMS], max_cells: usize) 
         }
         _ => true,
     };
-    let cells: Vec<(usize, usize)> = (0..=gl.len())
-        .flat_map(|a| (0..=gr.len()).map(move |b| (a, b)))
-        .filter(|&(a, b)| cell_ok(a, b))
-        .collect();
-    if cells.len() > max_cells {
-        return OverlapLp::TooLarge { cells: cells.len() };
+    let all = || {
+        (0..=gl.len())
+            .flat_map(|a| (0..=gr.len()).map(move |b| (a, b)))
+            .filter(|&(a, b)| cell_ok(a, b))
+    };
+    let count = all().count();
+    if count > max_cells {
+        return OverlapLp::TooLarge { cells: count };
     }
+    let cells: Vec<(usize, usize)> = all().collect();
     // Columns: cells, then y_kh for every reachable (boom, hole).
     let mut y_col = [vec![usize::MAX; n], vec![usize::MAX; n]];
     let mut cols = cells.len();
