@@ -20,8 +20,9 @@
 //! Relaxing y to [0, 1] gives an LP whose minimum of Σ t is at most C for every assignment,
 //! order and orientation. It uses only "conflicting pairs never drill at the same time", the
 //! move before each hole and the park release, so it stays valid if waiting at a hole or
-//! transits are also made to conflict. It contains the clique bound ([`super::clique`]) up
-//! to the park term, and each boom's "drill + moves ≤ C" (rows 1, 3, 4).
+//! transits are also made to conflict. It implies each boom's "drill + moves ≤ C" (rows 1,
+//! 3, 4); a clique of [`super::clique`] has all its cross-boom cells forbidden, but row 5
+//! uses the park move of any hole, so [`super::bound`] takes the larger of the two.
 //!
 //! **Size.** A hole with no conflict in a role (left holes with no right partner the right
 //! boom reaches, and vice versa) is compatible with everything, so all such holes of a side
