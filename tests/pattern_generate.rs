@@ -77,12 +77,7 @@ fn sweep_of_faces_bits_and_cuts_gives_valid_rounds_with_every_zone() {
     for profile in profiles() {
         for bit_mm in [38.0, 42.0, 45.0, 48.0, 51.0] {
             for (cut, round_mm) in cuts(profile.width()) {
-                let params = GenerateParams {
-                    profile,
-                    bit_mm,
-                    cut,
-                    round_mm,
-                };
+                let params = GenerateParams::new(profile, bit_mm, cut, round_mm);
                 let (p, _) = generated(&params);
                 for kind in [HoleKind::Cut, HoleKind::Contour, HoleKind::Lifter] {
                     assert!(!of(&p, kind).is_empty(), "{params:?}: no {kind:?}");
@@ -128,15 +123,13 @@ fn burdens_follow_holmberg_with_deviation_subtracted() {
             relief_mm: 102.0,
             relief_count: 2,
         };
-        let (_, design) = generated(&GenerateParams {
-            profile,
-            bit_mm,
-            cut,
-            round_mm: 2850.0,
-        });
+        let (_, design) = generated(&GenerateParams::new(profile, bit_mm, cut, 2850.0));
         let depth_m = 2850.0 / 0.95 / 1000.0;
         let f_m = 0.01 * depth_m + 0.02;
-        let lifter = burden_m(bit_mm, 1.45, 1.0) - depth_m * 3f64.to_radians().sin() - f_m;
+        // B − H sin γ − F, where H sin γ is how far the bottom lies below the collar: the
+        // collar height plus F (the bottom ends F below the floor).
+        let drop_m = design.lifter_height_mm / 1000.0 + f_m;
+        let lifter = burden_m(bit_mm, 1.45, 1.0) - drop_m - f_m;
         let stoping = burden_m(bit_mm, 1.45, 1.25) - f_m;
         assert!(
             (design.lifter_burden_mm - lifter * 1000.0).abs() < 0.5,
@@ -186,25 +179,25 @@ fn contour_spacing_is_at_most_16_bits_and_as_wide_as_that_allows() {
                 relief_mm: 102.0,
                 relief_count: 2,
             };
-            let (p, design) = generated(&GenerateParams {
-                profile,
-                bit_mm,
-                cut,
-                round_mm: 2800.0,
-            });
+            let (p, design) = generated(&GenerateParams::new(profile, bit_mm, cut, 2800.0));
+            // Spacing is measured on the contour line, where the holes must break it: each
+            // collar projected out to the profile (on an arch, radially).
             let contour = of(&p, HoleKind::Contour);
-            let gaps: Vec<f64> = contour
-                .windows(2)
-                .map(|w| (w[1].collar_in_face_mm - w[0].collar_in_face_mm).norm())
+            let on_line: Vec<_> = contour
+                .iter()
+                .map(|h| nearest_boundary(&p.profile, h.collar_in_face_mm).point_mm)
                 .collect();
+            let gaps: Vec<f64> = on_line.windows(2).map(|w| (w[1] - w[0]).norm()).collect();
             let n = gaps.len() as f64;
             let max = 16.0 * bit_mm;
             for g in &gaps {
                 // Chords of a uniform spacing along the arc: at most 16 d, and no hole could
                 // be left out (n − 1 intervals would exceed 16 d).
                 assert!(*g <= max + 0.2, "w {w} d {bit_mm}: gap {g} > {max}");
+                // n − 1 intervals over the length n g would exceed 16 d: g > 16 d (n − 1) / n
+                // (chords of the arch are under the arc by g³ / 24 r², under 1 % here).
                 assert!(
-                    *g >= max * n / (n + 1.0) - 5.0,
+                    *g >= max * (n - 1.0) / n - 0.01 * max,
                     "w {w} d {bit_mm}: gap {g} wastes holes"
                 );
             }
@@ -214,8 +207,18 @@ fn contour_spacing_is_at_most_16_bits_and_as_wide_as_that_allows() {
     }
 }
 
+/// The paper rig's feed room, recomputed from its estimated solids: the feed's corner
+/// √(150² + 195²) at 500 mm behind the bit and the drill's √(175² + 235²) at 3400 mm, each
+/// kept 100 mm from the rock when the bottom ends `beyond` outside the line.
+fn paper_room_mm(length_mm: f64, beyond_mm: f64) -> f64 {
+    [(150f64.hypot(195.0), 500.0), (175f64.hypot(235.0), 3400.0)]
+        .iter()
+        .map(|&(r, s)| (r + 100.0 - s * beyond_mm / length_mm) / (1.0 + s / length_mm))
+        .fold(0.0, f64::max)
+}
+
 #[test]
-fn contour_holes_look_out_by_10_cm_plus_3_cm_per_metre_and_stoping_keeps_the_contour_burden() {
+fn contour_collars_leave_the_feed_its_room_and_bottoms_end_f_outside_the_line() {
     let profile = Profile::Rect {
         width_mm: 5000.0,
         height_mm: 4000.0,
@@ -224,33 +227,91 @@ fn contour_holes_look_out_by_10_cm_plus_3_cm_per_metre_and_stoping_keeps_the_con
         relief_mm: 102.0,
         relief_count: 2,
     };
-    let (p, design) = generated(&GenerateParams {
-        profile,
-        bit_mm: 45.0,
-        cut,
-        round_mm: 3000.0,
-    });
+    let (p, design) = generated(&GenerateParams::new(profile, 45.0, cut, 3000.0));
+    let f = 0.01 * design.depth_mm + 20.0;
+    let room = paper_room_mm(design.depth_mm, f);
+    assert!(
+        (design.contour_inset_mm - room).abs() < 1e-6 && room > 250.0,
+        "{design:?}"
+    );
     for h in of(&p, HoleKind::Contour) {
         let look_out = 100.0 + 30.0 * h.length_mm / 1000.0;
+        let collar = nearest_boundary(&p.profile, h.collar_in_face_mm).signed_distance_mm;
         let outside = nearest_boundary(&p.profile, h.bottom_xy_mm()).signed_distance_mm;
-        // Collars are 50 mm inside; a roof-corner hole's bottom leaves diagonally.
+        assert!((collar + room).abs() < 0.2, "{}: collar at {collar}", h.id);
+        // The bottom ends F beyond the line, within Holmberg's look-out.
         assert!(
-            outside <= look_out - 50.0 + 1.0 && outside > 0.0,
-            "{}: {outside} vs {look_out}",
+            (outside - f).abs() < 1.0 && outside < look_out,
+            "{}: {outside} vs F {f}",
             h.id
         );
     }
-    let contour_line = inner_chain(&p.profile, 50.0, 0.0);
+    // The first stoping ring holds the contour burden S/0.8 at the contour bottoms.
+    let profile_line = inner_chain(&p.profile, 0.0, 0.0);
     let distances: Vec<f64> = of(&p, HoleKind::Stoping)
         .iter()
-        .map(|h| distance_to_polyline(&contour_line, h.collar_in_face_mm))
+        .map(|h| distance_to_polyline(&profile_line, h.collar_in_face_mm))
         .collect();
     let nearest = distances.iter().copied().fold(f64::INFINITY, f64::min);
     assert!(
-        (nearest - design.contour_burden_mm).abs() < 1.0,
+        (nearest + f - design.contour_burden_mm).abs() < 1.0,
         "buffer ring at {nearest}, burden {}",
         design.contour_burden_mm
     );
+}
+
+#[test]
+fn lifters_are_collared_at_the_feed_room_or_higher_for_the_look_down_and_end_f_below_the_floor() {
+    let profile = Profile::Arch {
+        width_mm: 4800.0,
+        height_mm: 3600.0,
+        wall_mm: 1200.0,
+    };
+    let cut = CutKind::Burn {
+        relief_mm: 102.0,
+        relief_count: 2,
+    };
+    for look_down_deg in [3.0, 9.0, 12.0] {
+        let mut params = GenerateParams::new(profile, 42.0, cut, 2800.0);
+        params.collars.lifter_look_down_deg = look_down_deg;
+        let (p, design) = generated(&params);
+        let depth = 2800.0 / 0.95;
+        let f = 0.01 * depth + 20.0;
+        let height = paper_room_mm(depth, f).max(depth * f64::sin(look_down_deg.to_radians()) - f);
+        assert!(
+            (design.lifter_height_mm - height).abs() < 1e-6,
+            "{design:?}"
+        );
+        assert!(design.lifter_look_down_deg >= look_down_deg - 1e-9);
+        let lifters = of(&p, HoleKind::Lifter);
+        for h in &lifters {
+            assert!((h.collar_in_face_mm.y - height).abs() < 0.1, "{}", h.id);
+            assert!(
+                (h.bottom_xy_mm().y + f).abs() < 1.0,
+                "{}: {:?}",
+                h.id,
+                h.bottom_xy_mm()
+            );
+        }
+        // The lowest wall contour hole is one contour spacing above the corner lifters.
+        let lowest = of(&p, HoleKind::Contour)
+            .iter()
+            .map(|h| h.collar_in_face_mm.y)
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            (lowest - height - 16.0 * 42.0).abs() < 0.2,
+            "lowest contour {lowest}"
+        );
+    }
+    // An explicit contour inset replaces the feed's room.
+    let mut params = GenerateParams::new(profile, 42.0, cut, 2800.0);
+    params.collars.contour_inset_mm = Some(120.0);
+    let (p, design) = generated(&params);
+    assert_eq!(design.contour_inset_mm, 120.0);
+    for h in of(&p, HoleKind::Contour) {
+        let collar = nearest_boundary(&p.profile, h.collar_in_face_mm).signed_distance_mm;
+        assert!((collar + 120.0).abs() < 0.2, "{}: {collar}", h.id);
+    }
 }
 
 #[test]
@@ -260,12 +321,12 @@ fn lifter_count_is_int_of_width_plus_look_out_over_burden_plus_two() {
             width_mm: w,
             height_mm: 4000.0,
         };
-        let (p, _) = generated(&GenerateParams {
+        let (p, _) = generated(&GenerateParams::new(
             profile,
             bit_mm,
-            cut: CutKind::V,
-            round_mm: 0.45 * w - 100.0,
-        });
+            CutKind::V,
+            0.45 * w - 100.0,
+        ));
         let depth_m = (0.45 * w - 100.0) / 0.95 / 1000.0;
         let expected = ((w / 1000.0 + 2.0 * depth_m * 3f64.to_radians().sin())
             / burden_m(bit_mm, 1.45, 1.0)
@@ -279,19 +340,19 @@ fn lifter_count_is_int_of_width_plus_look_out_over_burden_plus_two() {
 
 #[test]
 fn relief_holes_limit_the_round() {
-    let params = GenerateParams {
-        profile: Profile::Arch {
+    let params = GenerateParams::new(
+        Profile::Arch {
             width_mm: 4800.0,
             height_mm: 3600.0,
             wall_mm: 1200.0,
         },
-        bit_mm: 45.0,
-        cut: CutKind::Burn {
+        45.0,
+        CutKind::Burn {
             relief_mm: 76.0,
             relief_count: 1,
         },
-        round_mm: 3000.0,
-    };
+        3000.0,
+    );
     // H = 0.15 + 34.1·0.076 − 39.4·0.076² = 2.514 m, so at most 0.95 H = 2.388 m.
     match generate(&params, "x") {
         Err(GenerateError::ReliefTooSmall { max_round_mm, .. }) => {

@@ -151,7 +151,7 @@ fn dumped_problems_replay_to_the_same_answer() {
     )
     .unwrap();
     match jumbo::plan::depth::solve_problem(&depth).unwrap() {
-        jumbo::plan::depth::QpOutcome::Solved(s) => assert_eq!(s.lengths_mm.len(), 42),
+        jumbo::plan::depth::QpOutcome::Solved(s) => assert_eq!(s.lengths_mm.len(), 41), // every hole of the default pattern
         other => panic!("{other:?}"),
     }
     let instance: jumbo::plan::sequence::Instance = serde_json::from_str(

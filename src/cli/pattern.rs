@@ -4,11 +4,12 @@
 use std::path::PathBuf;
 
 use clap::{Args, Subcommand, ValueEnum};
-use jumbo::pattern::{self, CutKind, GenerateParams, HoleKind, Limits};
+use jumbo::pattern::{self, CollarRule, CutKind, FeedRoom, GenerateParams, HoleKind, Limits};
 use jumbo::site::Profile;
 
 use super::args;
 use super::error::CliError;
+use super::inputs::load_rig;
 use super::pattern_file::{LimitArgs, load};
 use super::write::write_atomic;
 
@@ -58,6 +59,18 @@ pub struct GenerateArgs {
     /// Design advance (round length), mm.
     #[arg(long, value_name = "MM", value_parser = args::positive)]
     pub round: f64,
+    /// Rig description (RON) whose feed and rock margin decide how far inside the contour
+    /// and above the floor holes are collared. Default: the paper's rig, embedded.
+    #[arg(long, value_name = "FILE")]
+    pub rig: Option<PathBuf>,
+    /// Collar the contour holes this far inside the profile line instead, mm.
+    #[arg(long, value_name = "MM", value_parser = args::non_negative)]
+    pub contour_inset: Option<f64>,
+    /// Least look-down of the lifters, degrees (Holmberg's 3°; more if the rig needs it at
+    /// its park to reach the floor, see `jumbo reach --direction lookdown:DEG`). The lifters
+    /// are collared high enough for it to put their bottoms F below the floor.
+    #[arg(long, value_name = "DEG", default_value_t = 3.0, value_parser = args::non_negative)]
+    pub lifter_look_down: f64,
     /// Pattern name (default: made from the parameters).
     #[arg(long)]
     pub name: Option<String>,
@@ -137,11 +150,17 @@ fn generate(a: &GenerateArgs) -> Result<(), CliError> {
         },
         CutArg::V => CutKind::V,
     };
+    let rig = load_rig(a.rig.as_deref())?;
     let params = GenerateParams {
         profile: a.profile,
         bit_mm: a.bit_dia,
         cut,
         round_mm: a.round,
+        collars: CollarRule {
+            room: FeedRoom::from_clearance(&rig.planning.clearance),
+            contour_inset_mm: a.contour_inset,
+            lifter_look_down_deg: a.lifter_look_down,
+        },
     };
     let cut_name = match a.cut {
         CutArg::Burn => "burn cut",

@@ -4,11 +4,14 @@
 //! across the floor, the cut at the face centreline, then stoping holes in rings parallel
 //! to the contour and in rows below the cut. Every rule comes from [`super::holmberg`];
 //! the few layout choices the method leaves open are the `house` constants of
-//! [`super::layout`], each said to be one. The result is a [`PatternFile`], the same thing
+//! [`super::layout`], each said to be one. Where the contour holes and lifters are collared
+//! depends on the rig: [`CollarRule`] derives it from the room its feed needs
+//! ([`super::feed_room`]) and the look-down its park needs. The result is a [`PatternFile`], the same thing
 //! a planner would write, so it goes through the same resolution and checks as a file.
 
+use super::feed_room::FeedRoom;
 use super::holmberg as rule;
-use super::layout::{Layout, Planned};
+use super::layout::{Collars, Layout, Planned};
 use super::model::{DirectionFile, HoleFile, HoleKind, PatternFile};
 use crate::site::Profile;
 
@@ -37,6 +40,62 @@ pub struct GenerateParams {
     pub cut: CutKind,
     /// Design advance, mm.
     pub round_mm: f64,
+    /// Where contour holes and lifters are collared.
+    pub collars: CollarRule,
+}
+
+impl GenerateParams {
+    /// A round with the default [`CollarRule`] (the paper rig's feed, Holmberg's 3°).
+    pub fn new(profile: Profile, bit_mm: f64, cut: CutKind, round_mm: f64) -> Self {
+        GenerateParams {
+            profile,
+            bit_mm,
+            cut,
+            round_mm,
+            collars: CollarRule::default(),
+        }
+    }
+}
+
+/// How the contour holes and lifters are collared.
+///
+/// Contour collars sit `contour_inset_mm` inside the profile line, or, if that is not
+/// given, the room the feed needs ([`FeedRoom::collar_inset_mm`] with the bottom F outside
+/// the line). Lifters are collared at the feed's room above the floor, or higher if that is
+/// what it takes for `lifter_look_down_deg` to bring their bottoms F below the floor:
+/// height = max(room, H sin γ − F). Their look-down then follows from the height.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CollarRule {
+    /// What the rig's feed needs around its axis.
+    pub room: FeedRoom,
+    /// An explicit contour collar inset, mm, instead of the feed's room.
+    pub contour_inset_mm: Option<f64>,
+    /// The least look-down of the lifters, degrees: Holmberg's γ = 3°, or what the rig
+    /// needs at its park to reach the floor band (see `jumbo reach --direction lookdown:DEG`).
+    pub lifter_look_down_deg: f64,
+}
+
+impl Default for CollarRule {
+    fn default() -> Self {
+        CollarRule {
+            room: FeedRoom::paper(),
+            contour_inset_mm: None,
+            lifter_look_down_deg: rule::LIFTER_LOOK_RAD.to_degrees(),
+        }
+    }
+}
+
+impl CollarRule {
+    /// The collar positions for holes `depth_mm` deep.
+    fn resolve(&self, depth_mm: f64) -> Collars {
+        let beyond = rule::deviation_mm(depth_mm);
+        let room = self.room.collar_inset_mm(depth_mm, beyond);
+        let by_look_down = depth_mm * self.lifter_look_down_deg.to_radians().sin() - beyond;
+        Collars {
+            contour_inset_mm: self.contour_inset_mm.unwrap_or(room),
+            lifter_height_mm: room.max(by_look_down),
+        }
+    }
 }
 
 /// Why no pattern could be generated.
@@ -88,8 +147,17 @@ pub struct Design {
     pub contour_spacing_mm: f64,
     /// Contour burden S / 0.8 for that spacing, mm.
     pub contour_burden_mm: f64,
-    /// Look-out of contour holes, mm.
+    /// Look-out of contour holes (bottom offset from the collar, across the line), mm.
     pub look_out_mm: f64,
+    /// How far contour bottoms end outside the profile and lifter bottoms below the floor:
+    /// the deviation F, mm.
+    pub bottom_beyond_mm: f64,
+    /// Holmberg's largest look-out 0.1 m + 0.03 m/m, which `bottom_beyond_mm` stays within, mm.
+    pub look_out_max_mm: f64,
+    /// Lifter collar height above the floor datum, mm.
+    pub lifter_height_mm: f64,
+    /// Lifter look-down, degrees.
+    pub lifter_look_down_deg: f64,
     /// Practical lifter burden, mm.
     pub lifter_burden_mm: f64,
     /// Practical stoping burden (upwards/horizontal zone), mm.
@@ -137,16 +205,23 @@ impl Design {
             ),
             format!("Cut: {cut}."),
             format!(
-                "Contour: smooth blasting, spacing {:.0} mm (<= 16 d = {:.0}), burden S/0.8 = {:.0} mm, look-out {:.0} mm, collars {:.0} mm inside.",
+                "Contour: smooth blasting, spacing {:.0} mm (<= 16 d = {:.0}), burden S/0.8 = {:.0} mm at the bottoms, collars {:.0} mm inside (the feed's room),",
                 self.contour_spacing_mm,
                 self.contour_spacing_max_mm,
                 self.contour_burden_mm,
-                self.look_out_mm,
                 self.contour_inset_mm
             ),
             format!(
-                "Lifters: f = 1.45, S/B = 1, look-down 3°, practical burden {:.0} mm. Stoping: f = 1.45, S/B = 1.25, practical burden {:.0} mm.",
-                self.lifter_burden_mm, self.stoping_burden_mm
+                "look-out {:.0} mm, so bottoms end F = {:.0} mm outside the line (Holmberg allows up to {:.0} mm).",
+                self.look_out_mm, self.bottom_beyond_mm, self.look_out_max_mm
+            ),
+            format!(
+                "Lifters: f = 1.45, S/B = 1, collars {:.0} mm above the floor, look-down {:.1}° (bottoms F below the floor), practical burden {:.0} mm.",
+                self.lifter_height_mm, self.lifter_look_down_deg, self.lifter_burden_mm
+            ),
+            format!(
+                "Stoping: f = 1.45, S/B = 1.25, practical burden {:.0} mm.",
+                self.stoping_burden_mm
             ),
         ]
     }
@@ -187,7 +262,8 @@ pub fn generate(
             }
         }
     }
-    let mut layout = Layout::new(params.profile, params.bit_mm, depth_mm);
+    let collars = params.collars.resolve(depth_mm);
+    let mut layout = Layout::new(params.profile, params.bit_mm, depth_mm, collars);
     layout.contour();
     layout.lifters();
     let cut_section_burdens_mm = match params.cut {
@@ -208,11 +284,15 @@ pub fn generate(
         contour_spacing_max_mm: rule::contour_spacing_max_mm(params.bit_mm),
         contour_spacing_mm: layout.contour_spacing_mm,
         contour_burden_mm: rule::contour_burden_mm(layout.contour_spacing_mm),
-        look_out_mm: rule::look_out_mm(depth_mm),
+        look_out_mm: layout.contour_look_out_mm(),
+        bottom_beyond_mm: rule::deviation_mm(depth_mm),
+        look_out_max_mm: rule::look_out_mm(depth_mm),
+        lifter_height_mm: collars.lifter_height_mm,
+        lifter_look_down_deg: (layout.lifter_drop_mm() / depth_mm).asin().to_degrees(),
         lifter_burden_mm: layout.lifter_burden_mm,
         stoping_burden_mm: layout.stoping_burden_mm,
         cut_section_burdens_mm,
-        contour_inset_mm: super::layout::CONTOUR_INSET_MM,
+        contour_inset_mm: collars.contour_inset_mm,
     };
     let file = PatternFile {
         name: name.to_string(),
@@ -241,6 +321,23 @@ fn check_params(p: &GenerateParams) -> Result<(), GenerateError> {
             "round must be a positive number of mm, got {}",
             p.round_mm
         ));
+    }
+    p.collars
+        .room
+        .validate()
+        .map_err(GenerateError::Parameter)?;
+    let smaller_side = p.profile.width().min(p.profile.height());
+    if let Some(inset) = p.collars.contour_inset_mm {
+        if !(inset.is_finite() && inset >= 0.0 && inset < smaller_side / 4.0) {
+            return bad(format!(
+                "contour inset must be 0 to a quarter of the face's smaller side ({:.0} mm), got {inset} mm",
+                smaller_side / 4.0
+            ));
+        }
+    }
+    let look = p.collars.lifter_look_down_deg;
+    if !(look.is_finite() && (0.0..=30.0).contains(&look)) {
+        return bad(format!("lifter look-down must be 0-30°, got {look}°"));
     }
     if let CutKind::Burn {
         relief_mm,

@@ -244,36 +244,58 @@ pub fn distance_to_polyline(chain: &[Vector2<f64>], p: Vector2<f64>) -> f64 {
 /// `max_spacing_mm` apart along the line, evenly spaced. Corners sharper than 20° keep a
 /// point of their own so that rectangle corners get a hole.
 pub fn spaced_along(chain: &[Vector2<f64>], max_spacing_mm: f64) -> Vec<Vector2<f64>> {
-    if chain.len() < 2 || max_spacing_mm <= 0.0 {
-        return chain.to_vec();
+    spaced_onto(chain, chain, max_spacing_mm)
+}
+
+/// The points [`spaced_along`] `line` would give, each placed at the same place of its
+/// segment on `target`, a chain with as many vertices (an inward offset of the same line,
+/// as [`inner_chain`] makes them). So holes are spaced along the contour line and
+/// collared on the offset. If the chains do not correspond, spaced along `target` itself.
+pub fn spaced_onto(
+    line: &[Vector2<f64>],
+    target: &[Vector2<f64>],
+    max_spacing_mm: f64,
+) -> Vec<Vector2<f64>> {
+    if line.len() != target.len() {
+        return spaced_onto(target, target, max_spacing_mm);
     }
-    // Split at sharp corners into sides.
-    let mut sides: Vec<Vec<Vector2<f64>>> = vec![vec![chain[0]]];
-    for i in 1..chain.len() {
-        let p = chain[i];
-        if let Some(side) = sides.last_mut() {
-            side.push(p);
-        }
-        if let Some(&next) = chain.get(i + 1) {
-            let (d1, d2) = ((p - chain[i - 1]).normalize(), (next - p).normalize());
-            if d1.dot(&d2) < 20f64.to_radians().cos() {
-                sides.push(vec![p]);
-            }
+    if line.len() < 2 || max_spacing_mm <= 0.0 {
+        return target.to_vec();
+    }
+    let on_target = |(i, t): (usize, f64)| match target.get(i + 1) {
+        Some(&b) => target[i] + (b - target[i]) * t,
+        None => target[i],
+    };
+    // Split at sharp corners into sides, by the index of their first vertex.
+    let mut starts = vec![0usize];
+    for i in 1..line.len() - 1 {
+        let (d1, d2) = (
+            (line[i] - line[i - 1]).normalize(),
+            (line[i + 1] - line[i]).normalize(),
+        );
+        if d1.dot(&d2) < 20f64.to_radians().cos() {
+            starts.push(i);
         }
     }
-    let mut points = vec![chain[0]];
-    for side in sides {
+    starts.push(line.len() - 1);
+    let mut points = vec![target[0]];
+    for w in starts.windows(2) {
+        let (first, last) = (w[0], w[1]);
+        let side = &line[first..=last];
         let lengths: Vec<f64> = side.windows(2).map(|w| (w[1] - w[0]).norm()).collect();
         let total: f64 = lengths.iter().sum();
         let count = (total / max_spacing_mm).ceil().max(1.0) as usize;
         for k in 1..=count {
-            points.push(point_at(&side, &lengths, total * k as f64 / count as f64));
+            let (i, t) = place_at(&lengths, total * k as f64 / count as f64);
+            points.push(on_target((first + i, t)));
         }
     }
     points
 }
 
-fn point_at(side: &[Vector2<f64>], lengths: &[f64], s: f64) -> Vector2<f64> {
+/// The segment and the fraction along it at arc length `s` of a side with these segment
+/// lengths.
+fn place_at(lengths: &[f64], s: f64) -> (usize, f64) {
     let mut left = s;
     for (i, &l) in lengths.iter().enumerate() {
         if left <= l || i + 1 == lengths.len() {
@@ -282,11 +304,11 @@ fn point_at(side: &[Vector2<f64>], lengths: &[f64], s: f64) -> Vector2<f64> {
             } else {
                 0.0
             };
-            return side[i] + (side[i + 1] - side[i]) * t;
+            return (i, t);
         }
         left -= l;
     }
-    side[side.len() - 1]
+    (lengths.len().saturating_sub(1), 1.0)
 }
 
 #[cfg(test)]

@@ -46,7 +46,9 @@ pub const LOOK_OUT_BASE_MM: f64 = 100.0;
 /// … and the part per metre of hole, mm.
 pub const LOOK_OUT_PER_M_MM: f64 = 30.0;
 
-/// Look-out (and look-down) angle of lifters, γ = 3° (Holmberg 1982), in radians.
+/// Look-out (and look-down) angle of lifters, γ = 3° (Holmberg 1982), in radians. The lifter
+/// count uses it as printed; the generator's look-down is at least this much, more when the
+/// lifters are collared higher (see `layout`).
 pub const LIFTER_LOOK_RAD: f64 = 3.0 * PI / 180.0;
 
 /// Fixation factor and spacing/burden ratio of each zone (Holmberg 1982, table of f and S/B).
@@ -154,9 +156,10 @@ pub fn practical_zone_burden_mm(zone: Zone, bit_mm: f64, depth_mm: f64) -> f64 {
     zone_burden_mm(zone, bit_mm) - deviation_mm(depth_mm)
 }
 
-/// Practical lifter burden: B − H sin γ − F, mm.
-pub fn practical_lifter_burden_mm(bit_mm: f64, depth_mm: f64) -> f64 {
-    zone_burden_mm(LIFTERS, bit_mm) - depth_mm * LIFTER_LOOK_RAD.sin() - deviation_mm(depth_mm)
+/// Practical lifter burden: B − H sin γ − F, where H sin γ = `drop_mm` is how far the hole
+/// bottom lies below its collar, mm.
+pub fn practical_lifter_burden_mm(bit_mm: f64, depth_mm: f64, drop_mm: f64) -> f64 {
+    zone_burden_mm(LIFTERS, bit_mm) - drop_mm - deviation_mm(depth_mm)
 }
 
 /// Number of lifters across a floor `width_mm` wide: N = int((W + 2 H sin γ) / B + 2).

@@ -2,24 +2,28 @@
 //!
 //! The method fixes burdens and spacings; it leaves open where the cut sits, how far
 //! inside the line contour collars start, and similar layout details. Those are the
-//! `house` constants below, each said to be a choice rather than a rule.
+//! `house` constants below, each said to be a choice rather than a rule, and the collar
+//! positions of [`Collars`], which come from the rig's feed (`super::feed_room`).
+//!
+//! Contour holes and lifters are collared inside their line (contour, floor) by the room
+//! the feed needs, and lean out (look out, look down) so that their bottoms end one
+//! drilling deviation F beyond the line: a hole that deviates by F still reaches it, and the
+//! bottom stays well within Holmberg's look-out of 0.1 m + 0.03 m/m. Burdens next to these
+//! holes are held at the hole bottoms, where the lean makes them largest.
 
 use nalgebra::{Vector2, Vector3};
 
-use super::geometry::{distance_to_polyline, inner_chain, segment_distance, spaced_along};
+use super::geometry::{
+    distance_to_polyline, inner_chain, segment_distance, spaced_along, spaced_onto,
+};
 use super::holmberg as rule;
 use super::model::{DirectionFile, HoleKind};
 use super::resolve::direction;
 use super::validate::DEFAULT_MIN_AXIS_DISTANCE_MM;
 use crate::site::Profile;
 
-/// House choice: contour collars sit this far inside the profile line, mm, so that a
-/// collaring error of e′ = 20 mm still leaves them inside.
-pub const CONTOUR_INSET_MM: f64 = 50.0;
 /// House choice: the cut centre sits on the centreline at this fraction of the face height.
 const CUT_HEIGHT_PER_FACE_HEIGHT: f64 = 0.4;
-/// House choice: lifters are collared this far above the floor datum, mm.
-const LIFTER_COLLAR_HEIGHT_MM: f64 = 100.0;
 /// House choice: neighbouring relief holes are this many relief diameters apart, centre to
 /// centre, so they act as one equivalent hole.
 const RELIEF_SPACING_PER_DIA: f64 = 1.5;
@@ -58,11 +62,25 @@ pub struct Planned {
     axis: (Vector3<f64>, Vector3<f64>),
 }
 
+/// Where the contour and lifter collars sit, mm.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Collars {
+    /// Contour collars this far inside the profile line (and the corner lifters this far
+    /// inside the walls).
+    pub contour_inset_mm: f64,
+    /// Lifter collars this far above the floor datum.
+    pub lifter_height_mm: f64,
+}
+
 /// The round being laid out.
 pub struct Layout {
     profile: Profile,
     bit_mm: f64,
     depth_mm: f64,
+    collars: Collars,
+    /// Drilling deviation F at the hole depth; also how far contour and lifter bottoms end
+    /// beyond their line, mm.
+    beyond_mm: f64,
     /// Holes placed so far, in layout order.
     pub holes: Vec<Planned>,
     /// Largest contour spacing used, mm.
@@ -77,15 +95,23 @@ pub struct Layout {
 }
 
 impl Layout {
-    /// An empty layout for `profile`, bit `bit_mm`, holes `depth_mm` deep.
-    pub fn new(profile: Profile, bit_mm: f64, depth_mm: f64) -> Self {
+    /// An empty layout for `profile`, bit `bit_mm`, holes `depth_mm` deep, contour and
+    /// lifter collars at `collars`.
+    pub fn new(profile: Profile, bit_mm: f64, depth_mm: f64, collars: Collars) -> Self {
+        let beyond_mm = rule::deviation_mm(depth_mm);
         Self {
             profile,
             bit_mm,
             depth_mm,
+            collars,
+            beyond_mm,
             holes: Vec::new(),
             contour_spacing_mm: 0.0,
-            lifter_burden_mm: rule::practical_lifter_burden_mm(bit_mm, depth_mm),
+            lifter_burden_mm: rule::practical_lifter_burden_mm(
+                bit_mm,
+                depth_mm,
+                collars.lifter_height_mm + beyond_mm,
+            ),
             stoping_burden_mm: rule::practical_zone_burden_mm(rule::STOPING_UP, bit_mm, depth_mm),
             cut_centre_mm: Vector2::new(0.0, CUT_HEIGHT_PER_FACE_HEIGHT * profile.height()),
             cut_box: None,
@@ -117,27 +143,57 @@ impl Layout {
         });
     }
 
-    /// The lowest wall contour hole sits one contour spacing above the floor (house
-    /// choice: below it the corner lifter's burden takes over).
+    /// The lowest wall contour hole sits one contour spacing above the corner lifter's
+    /// collar (house choice: the corner lifter, which looks out like the contour holes,
+    /// is the wall's lowest contour hole).
     fn lowest_contour_y(&self) -> f64 {
-        rule::contour_spacing_max_mm(self.bit_mm)
+        self.collars.lifter_height_mm + rule::contour_spacing_max_mm(self.bit_mm)
     }
 
     /// The height up to which the lifters break: collar height plus the lifter burden.
     fn lifter_reach_y(&self) -> f64 {
-        LIFTER_COLLAR_HEIGHT_MM + self.lifter_burden_mm
+        self.collars.lifter_height_mm + self.lifter_burden_mm
     }
 
-    /// Contour holes along roof and walls at S ≤ 16 d, looking out by the look-out rule.
+    /// How far the contour and lifter bottoms lie from their collars, across the line:
+    /// the collar inset plus F, mm.
+    pub fn contour_look_out_mm(&self) -> f64 {
+        self.collars.contour_inset_mm + self.beyond_mm
+    }
+
+    /// How far below its collar a lifter's bottom lies: collar height plus F, mm.
+    pub fn lifter_drop_mm(&self) -> f64 {
+        self.collars.lifter_height_mm + self.beyond_mm
+    }
+
+    /// Distance of the first stoping ring inside the profile line: the contour burden
+    /// S/0.8 held at the contour bottoms (F outside the line), and never closer to the
+    /// contour collars than a stoping hole may come to any collar, mm.
+    pub fn contour_ring_mm(&self) -> f64 {
+        (rule::contour_burden_mm(self.contour_spacing_mm) - self.beyond_mm).max(
+            self.collars.contour_inset_mm + STOPING_CLEARANCE_PER_BURDEN * self.stoping_burden_mm,
+        )
+    }
+
+    /// Contour holes along roof and walls at S ≤ 16 d, collared the feed's room inside the
+    /// line and looking out so that their bottoms end F outside it.
     pub fn contour(&mut self) {
-        let chain = inner_chain(&self.profile, CONTOUR_INSET_MM, self.lowest_contour_y());
-        let points = spaced_along(&chain, rule::contour_spacing_max_mm(self.bit_mm));
-        self.contour_spacing_mm = points
+        // Spaced along the contour line itself, where the holes must break it, and collared
+        // at the same places of the inset line.
+        let line = inner_chain(&self.profile, 0.0, self.lowest_contour_y());
+        let chain = inner_chain(
+            &self.profile,
+            self.collars.contour_inset_mm,
+            self.lowest_contour_y(),
+        );
+        let spacing = rule::contour_spacing_max_mm(self.bit_mm);
+        self.contour_spacing_mm = spaced_along(&line, spacing)
             .windows(2)
             .map(|w| (w[1] - w[0]).norm())
             .fold(0.0, f64::max);
+        let points = spaced_onto(&line, &chain, spacing);
         let look = DirectionFile::Look {
-            out_mm: Some(rule::look_out_mm(self.depth_mm)),
+            out_mm: Some(self.contour_look_out_mm()),
             out_deg: None,
             down_mm: None,
             down_deg: None,
@@ -154,23 +210,36 @@ impl Layout {
     }
 
     /// Lifters across the floor, N = int((W + 2 H sin γ)/B + 2), collars evenly between the
-    /// corners, all looking down by γ and the two corner ones also out by γ.
+    /// corners (the contour inset inside the walls) at the lifter height, all looking down
+    /// so that their bottoms end F below the floor, the two corner ones also looking out
+    /// like the contour holes above them. The corner directions are written as unit
+    /// vectors: at a collar as far from the wall as from the floor, "out" would be ambiguous.
     pub fn lifters(&mut self) {
         let n = rule::lifter_count(self.profile.width(), self.depth_mm, self.bit_mm).max(2);
-        let half = self.profile.width() / 2.0 - CONTOUR_INSET_MM;
-        let gamma_deg = rule::LIFTER_LOOK_RAD.to_degrees();
+        let half = self.profile.width() / 2.0 - self.collars.contour_inset_mm;
+        let down = self.lifter_drop_mm() / self.depth_mm;
+        let out = self.contour_look_out_mm() / self.depth_mm;
         for i in 0..n {
             let x = -half + 2.0 * half * i as f64 / (n - 1) as f64;
             let corner = i == 0 || i + 1 == n;
-            let dir = DirectionFile::Look {
-                out_mm: None,
-                out_deg: corner.then_some(gamma_deg),
-                down_mm: None,
-                down_deg: Some(gamma_deg),
+            let dir = if corner {
+                let sx = out.copysign(x);
+                DirectionFile::Unit {
+                    x: sx,
+                    y: -down,
+                    z: (1.0 - sx * sx - down * down).max(0.0).sqrt(),
+                }
+            } else {
+                DirectionFile::Look {
+                    out_mm: None,
+                    out_deg: None,
+                    down_mm: Some(self.lifter_drop_mm()),
+                    down_deg: None,
+                }
             };
             self.push(
                 HoleKind::Lifter,
-                Vector2::new(x, LIFTER_COLLAR_HEIGHT_MM),
+                Vector2::new(x, self.collars.lifter_height_mm),
                 Some(dir),
                 self.depth_mm,
                 self.bit_mm,
@@ -246,10 +315,10 @@ impl Layout {
     /// Whether a cut section of four holes `reach` from `c` at angles `turn` + k·90° stays
     /// a contour burden inside the contour line and clear of the lifters.
     fn fits_inside_contour(&self, c: Vector2<f64>, reach: f64, turn: f64) -> bool {
-        let margin = CONTOUR_INSET_MM + rule::contour_burden_mm(self.contour_spacing_mm);
+        let margin = self.contour_ring_mm();
         let roof_and_walls = inner_chain(&self.profile, 0.0, 0.0);
         let floor_clearance =
-            LIFTER_COLLAR_HEIGHT_MM + STOPING_CLEARANCE_PER_BURDEN * self.stoping_burden_mm;
+            self.collars.lifter_height_mm + STOPING_CLEARANCE_PER_BURDEN * self.stoping_burden_mm;
         (0..4).all(|k| {
             let a = turn + std::f64::consts::FRAC_PI_2 * k as f64;
             let p = c + Vector2::new(a.cos(), a.sin()) * reach;
@@ -303,9 +372,10 @@ impl Layout {
     }
 
     /// Stoping rings parallel to the contour: the first one contour burden inside the
-    /// contour collars, then one stoping burden apart, holes 1.25 B apart along each.
+    /// contour bottoms ([`Self::contour_ring_mm`]), then one stoping burden apart, holes
+    /// 1.25 B apart along each.
     pub fn stoping_rings(&mut self) {
-        let first = CONTOUR_INSET_MM + rule::contour_burden_mm(self.contour_spacing_mm);
+        let first = self.contour_ring_mm();
         let spacing = rule::STOPING_UP.spacing_per_burden * self.stoping_burden_mm;
         for k in 0..MAX_RINGS {
             let chain = inner_chain(
@@ -331,8 +401,7 @@ impl Layout {
             return;
         }
         let rows = (gap / self.stoping_burden_mm).ceil() as usize;
-        let margin = CONTOUR_INSET_MM + rule::contour_burden_mm(self.contour_spacing_mm);
-        let half = self.profile.width() / 2.0 - margin;
+        let half = self.profile.width() / 2.0 - self.contour_ring_mm();
         let spacing = rule::STOPING_UP.spacing_per_burden * self.stoping_burden_mm;
         for j in 1..=rows {
             let y = lo.y - gap * j as f64 / rows as f64;

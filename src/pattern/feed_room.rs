@@ -1,0 +1,136 @@
+//! How far inside a rock line (the contour, the floor) a hole must be collared so that the
+//! feed beam and the rock drill behind it keep the rock margin.
+//!
+//! A hole is collared `inset` inside the line and its bottom ends `beyond` outside it, so the
+//! drill axis leans out by (inset + beyond) over the hole length L. A point of the axis `s`
+//! behind the bit then lies `inset + s (inset + beyond) / L` inside the line (the rock is the
+//! profile extruded back from the face, as in `plan::clearance::rock`). Each solid on the
+//! axis must keep its radius around the axis plus the margin clear of the line, and it is
+//! nearest the rock at its front end. That gives, per solid, the smallest inset
+//!
+//! `inset ≥ (radius + margin − s · beyond / L) / (1 + s / L)`,
+//!
+//! and the room is the largest over the solids. The IK leaves the feed's roll about its own
+//! axis free (`ik::task`), so any side of a box may face the rock: a box's radius is that of
+//! its farthest corner from the drill axis. Only the feed and the drill are counted: the
+//! boom head and arm sit further back and higher; the planner still checks every solid.
+
+use crate::plan::clearance::ClearanceGeometry;
+use crate::plan::clearance::geometry::BoomSolidsGeometry;
+
+/// One solid on the drill axis: where its front is and how far it reaches around the axis.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FeedStation {
+    /// Distance of the solid's front (the part checked against rock) behind the bit, mm.
+    pub behind_bit_mm: f64,
+    /// Largest distance of the solid's cross-section from the drill axis, mm.
+    pub radius_mm: f64,
+}
+
+/// What a feed needs around its axis: its solids and the rock margin they keep.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FeedRoom {
+    /// The feed beam and the rock drill (either boom's, whichever needs more).
+    pub stations: Vec<FeedStation>,
+    /// Smallest distance from any solid to the rock, mm.
+    pub margin_mm: f64,
+}
+
+impl FeedRoom {
+    /// The room of a rig's clearance model: both booms' feeds and drills, its rock margin.
+    pub fn from_clearance(g: &ClearanceGeometry) -> FeedRoom {
+        let stations = [&g.left, &g.right]
+            .into_iter()
+            .flat_map(|b| stations_of(b))
+            .collect();
+        FeedRoom {
+            stations,
+            margin_mm: g.margins.boom_to_rock_mm,
+        }
+    }
+
+    /// The room of the paper's rig (our estimates in `plan::clearance::geometry`).
+    pub fn paper() -> FeedRoom {
+        FeedRoom::from_clearance(&ClearanceGeometry::paper())
+    }
+
+    /// Smallest collar inset inside a rock line for a hole `length_mm` long whose bottom
+    /// ends `beyond_mm` outside that line (formula in the module doc), never negative, mm.
+    pub fn collar_inset_mm(&self, length_mm: f64, beyond_mm: f64) -> f64 {
+        self.stations
+            .iter()
+            .map(|st| {
+                let lean = st.behind_bit_mm / length_mm;
+                (st.radius_mm + self.margin_mm - lean * beyond_mm) / (1.0 + lean)
+            })
+            .fold(0.0, f64::max)
+    }
+
+    /// Why the room cannot be used, if it cannot.
+    pub fn validate(&self) -> Result<(), String> {
+        if !(self.margin_mm.is_finite() && self.margin_mm >= 0.0) {
+            return Err(format!(
+                "feed room: rock margin must be zero or positive, got {} mm",
+                self.margin_mm
+            ));
+        }
+        for st in &self.stations {
+            let ok = |v: f64| v.is_finite() && v >= 0.0;
+            if !(ok(st.behind_bit_mm) && ok(st.radius_mm)) {
+                return Err(format!(
+                    "feed room: a solid {} mm behind the bit with radius {} mm is not usable",
+                    st.behind_bit_mm, st.radius_mm
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The feed (its front cut back by the rock standoff) and the drill of one boom.
+fn stations_of(b: &BoomSolidsGeometry) -> [FeedStation; 2] {
+    let corner = |half_width: f64, centre_y: f64, half_height: f64| {
+        half_width.hypot(centre_y.abs() + half_height)
+    };
+    let f = &b.feed;
+    let d = &b.drill;
+    [
+        FeedStation {
+            behind_bit_mm: f.rock_standoff_mm,
+            radius_mm: corner(f.width_mm / 2.0, f.centre_y_mm, f.height_mm / 2.0),
+        },
+        FeedStation {
+            behind_bit_mm: d.front_behind_bit_mm,
+            radius_mm: corner(d.width_mm / 2.0, d.centre_y_mm, d.height_mm / 2.0),
+        },
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn paper_feed_needs_its_corner_plus_margin_at_the_standoff() {
+        let room = FeedRoom::paper();
+        // Feed corner √(150² + 195²) = 246.0 mm, 500 mm behind the bit; margin 100 mm.
+        let r = 150f64.hypot(195.0);
+        let (l, b) = (2947.0, 49.0);
+        let want = (r + 100.0 - 500.0 * b / l) / (1.0 + 500.0 / l);
+        assert!((room.collar_inset_mm(l, b) - want).abs() < 1e-9);
+        // At that inset the feed's front corner is exactly the margin from the line.
+        let i = room.collar_inset_mm(l, b);
+        assert!((i + 500.0 * (i + b) / l - r - 100.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_longer_lean_out_needs_less_inset_and_none_is_never_negative() {
+        let room = FeedRoom::paper();
+        assert!(room.collar_inset_mm(2947.0, 200.0) < room.collar_inset_mm(2947.0, 0.0));
+        let none = FeedRoom {
+            stations: vec![],
+            margin_mm: 100.0,
+        };
+        assert_eq!(none.collar_inset_mm(3000.0, 50.0), 0.0);
+    }
+}
