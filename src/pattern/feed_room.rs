@@ -41,7 +41,7 @@ impl FeedRoom {
     pub fn from_clearance(g: &ClearanceGeometry) -> FeedRoom {
         let stations = [&g.left, &g.right]
             .into_iter()
-            .flat_map(|b| stations_of(b))
+            .flat_map(stations_of)
             .collect();
         FeedRoom {
             stations,
