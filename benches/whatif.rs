@@ -65,7 +65,9 @@ fn bench(c: &mut Criterion) {
         .collect();
     sets.push(("all-six".into(), WhatifMethod::ALL.to_vec()));
     for (name, methods) in sets {
-        let ctx = Context::new(&rig, &site, &pattern, noise, methods);
+        let Ok(ctx) = Context::new(&rig, &site, &pattern, noise, methods) else {
+            return;
+        };
         let mut i = 0u64;
         group.bench_function(BenchmarkId::from_parameter(&name), |b| {
             b.iter(|| {

@@ -63,7 +63,8 @@ fn zero_noise_dual_and_fused_drill_every_hole_exactly() {
         &pattern,
         NoiseModel::default(),
         vec![WhatifMethod::Dual, WhatifMethod::Fused],
-    );
+    )
+    .unwrap();
     let spec = spec(Axis::Grid(vec![0.0, 300.0, 600.0, 700.0, 800.0]), 4);
     let out = sweep(&ctx, &spec, 11, &|| {});
     let mut high_muck_lower_root_wrong = 0;
@@ -103,9 +104,9 @@ fn zero_noise_dual_and_fused_drill_every_hole_exactly() {
             high_muck_lower_root_wrong += 1;
         }
     }
-    // The default pattern's contour holes are at the edge of reach: about a fifth are not
-    // reachable from any one pose.
-    assert!(drilled > 20 * 42 * 2 / 2, "most holes drilled: {drilled}");
+    // The default pattern's contour and lifter holes are at the edge of reach: as in
+    // `jumbo plan`, about half are out of reach or too close to the rock from any one pose.
+    assert!(drilled > 20 * 2 * 18, "most holes drilled: {drilled}");
     assert!(
         high_muck_lower_root_wrong > 0,
         "the sweep must include scenes that defeat the lower-root rule"
@@ -115,7 +116,7 @@ fn zero_noise_dual_and_fused_drill_every_hole_exactly() {
 #[test]
 fn single_boom_with_the_true_theta_is_exact() {
     let (rig, site, pattern) = (paper_rig(), paper_site(), pattern());
-    let ctx = Context::new(&rig, &site, &pattern, NoiseModel::default(), vec![]);
+    let ctx = Context::new(&rig, &site, &pattern, NoiseModel::default(), vec![]).unwrap();
     let mut spec = spec(Axis::Grid(vec![100.0, 500.0, 750.0]), 3);
     // A single boom sees the face only at its own laser; the right boom's frame has Z_G = 0
     // there, so exactness needs a face square to the tunnel for it.

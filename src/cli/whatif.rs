@@ -66,7 +66,8 @@ pub fn run(a: &WhatifArgs) -> Result<(), CliError> {
         pattern,
         noise,
         a.methods.0.clone(),
-    );
+    )
+    .map_err(|e| CliError::Failed(e.to_string()))?;
     ctx.tracks = TrackGeometry {
         gauge_mm: a
             .track_gauge_mm
@@ -89,8 +90,9 @@ pub fn run(a: &WhatifArgs) -> Result<(), CliError> {
     let outcomes = sweep(&ctx, &spec, a.seed, &|| bar.inc(1));
     bar.finish_and_clear();
     let summary = summarise(&outcomes, &ctx.methods);
+    let nominal_s = ctx.nominal.makespan_s;
     if let Some(path) = &a.csv {
-        write_atomic(path, &csv(&outcomes, &ctx.methods))?;
+        write_atomic(path, &csv(&outcomes, &ctx.methods, nominal_s))?;
     }
     if let Some(path) = &a.svg {
         write_atomic(path, &muck_plot(&outcomes, &ctx.methods))?;
@@ -103,9 +105,16 @@ pub fn run(a: &WhatifArgs) -> Result<(), CliError> {
     }
     let aimable = outcomes.iter().filter(|o| o.methods.is_ok()).count();
     if a.json {
-        println!("{}", summary_json(&summary, outcomes.len(), aimable, a));
+        println!("{}", summary_json(&summary, outcomes.len(), aimable, nominal_s, a));
     } else {
-        print_table(&summary, outcomes.len(), aimable, pattern.holes.len(), a);
+        print_table(
+            &summary,
+            outcomes.len(),
+            aimable,
+            pattern.holes.len(),
+            nominal_s,
+            a,
+        );
     }
     Ok(())
 }

@@ -9,7 +9,10 @@ use serde_json::json;
 
 use super::whatif_args::WhatifArgs;
 
-const HEADER: &str = "scenario,method,muck_mm,muck_left_minus_right_mm,muck_front_minus_back_mm,park_distance_mm,yaw_deg,e_true_mm,left_ahead_mm,roll_deg,pitch_deg,status,h_true_mm,e_est_mm,h_est_mm,e_error_mm,h_error_mm,pose_error_mm,pose_error_deg,collar_pos_mean_mm,collar_pos_p95_mm,collar_pos_max_mm,collar_other_mean_mm,collar_other_p95_mm,collar_other_max_mm,bottom_pos_mean_mm,bottom_pos_p95_mm,bottom_pos_max_mm,bottom_other_mean_mm,bottom_other_p95_mm,bottom_other_max_mm,drilled,unreachable,clearance_violations";
+const HEADER: &str = "scenario,method,muck_mm,muck_left_minus_right_mm,muck_front_minus_back_mm,park_distance_mm,yaw_deg,e_true_mm,left_ahead_mm,roll_deg,pitch_deg,status,h_true_mm,e_est_mm,h_est_mm,e_error_mm,h_error_mm,pose_error_mm,pose_error_deg,collar_pos_mean_mm,collar_pos_p95_mm,collar_pos_max_mm,collar_other_mean_mm,collar_other_p95_mm,collar_other_max_mm,bottom_pos_mean_mm,bottom_pos_p95_mm,bottom_pos_max_mm,bottom_other_mean_mm,bottom_other_p95_mm,bottom_other_max_mm,drilled,unreachable,clearance_violations,makespan_s,makespan_change_s,makespan_change_pct,conflicts,boom_violations";
+
+/// Empty cells after the status and H of a row without an estimate.
+const EMPTY_CELLS: usize = 26;
 
 /// A number with `d` decimals, empty when it is not finite.
 fn num(v: f64, d: usize) -> String {
@@ -25,9 +28,10 @@ fn spread_cells(s: &Spread) -> String {
 }
 
 /// One row per scenario × method. A scenario the booms cannot align from gets one row per
-/// method with status `aim-failed`; the "pos" columns are the method's positioning side
-/// (the left half of the face for dual and fused).
-pub fn csv(outcomes: &[ScenarioOutcome], methods: &[WhatifMethod]) -> String {
+/// method with status `aim-failed` (`locate-failed`, `plan-failed` likewise); the "pos"
+/// columns are the method's positioning side (the left half of the face for dual and
+/// fused). The makespan change is against the nominal plan's makespan (`nominal_s`).
+pub fn csv(outcomes: &[ScenarioOutcome], methods: &[WhatifMethod], nominal_s: f64) -> String {
     let mut out = String::from(HEADER);
     out.push('\n');
     for o in outcomes {
@@ -54,17 +58,27 @@ pub fn csv(outcomes: &[ScenarioOutcome], methods: &[WhatifMethod]) -> String {
         let h_true = num(s.muck_mm, 3);
         let Ok(ms) = &o.methods else {
             for &m in methods {
-                let _ = writeln!(out, "{},aim-failed,{h_true}{}", lead(m), ",".repeat(21));
+                let _ = writeln!(
+                    out,
+                    "{},aim-failed,{h_true}{}",
+                    lead(m),
+                    ",".repeat(EMPTY_CELLS)
+                );
             }
             continue;
         };
         for m in ms {
-            let Ok(est) = &m.located else {
+            let status = match (&m.located, &m.plan_error) {
+                (Err(_), _) => "locate-failed",
+                (Ok(_), Some(_)) => "plan-failed",
+                (Ok(_), None) => "ok",
+            };
+            let (Ok(est), "ok") = (&m.located, status) else {
                 let _ = writeln!(
                     out,
-                    "{},locate-failed,{h_true}{}",
+                    "{},{status},{h_true}{}",
                     lead(m.method),
-                    ",".repeat(21)
+                    ",".repeat(EMPTY_CELLS)
                 );
                 continue;
             };
@@ -72,7 +86,7 @@ pub fn csv(outcomes: &[ScenarioOutcome], methods: &[WhatifMethod]) -> String {
             let drilled = m.holes.len() - m.unreachable;
             let _ = writeln!(
                 out,
-                "{},ok,{h_true},{},{},{},{},{},{},{},{},{},{},{drilled},{},{}",
+                "{},ok,{h_true},{},{},{},{},{},{},{},{},{},{},{drilled},{},{},{},{},{},{},{}",
                 lead(m.method),
                 num(est.e_mm, 3),
                 num(est.h_mm, 3),
@@ -85,7 +99,12 @@ pub fn csv(outcomes: &[ScenarioOutcome], methods: &[WhatifMethod]) -> String {
                 spread_cells(&e.bottom_positioning),
                 spread_cells(&e.bottom_other),
                 m.unreachable,
-                m.clearance_violations
+                m.clearance_violations,
+                num(m.makespan_s, 3),
+                num(m.makespan_change_s, 3),
+                num(100.0 * m.makespan_change_s / nominal_s, 3),
+                m.conflicts,
+                m.boom_violations
             );
         }
     }
@@ -98,6 +117,7 @@ pub fn print_table(
     scenarios: usize,
     aimable: usize,
     holes: usize,
+    nominal_s: f64,
     a: &WhatifArgs,
 ) {
     println!(
@@ -105,7 +125,7 @@ pub fn print_table(
         a.seed, a.noise_encoder_deg, a.noise_feed_mm, a.noise_tilt_deg
     );
     println!(
-        "  {:<18} {:>6} {:>14} {:>14} {:>16} {:>16} {:>14} {:>8} {:>7} {:>7}",
+        "  {:<18} {:>6} {:>14} {:>14} {:>16} {:>16} {:>14} {:>8} {:>7} {:>7} {:>9} {:>7} {:>6} {:>5}",
         "method",
         "ok",
         "|dE| mean/p95",
@@ -115,12 +135,16 @@ pub fn print_table(
         "bottom pos/oth",
         "excess",
         "unreach",
-        "too near"
+        "too near",
+        "makespan",
+        "dT",
+        "confl",
+        "b2b"
     );
     let pair = |a: f64, b: f64| format!("{:.1}/{:.1}", a, b);
     for s in summary {
         println!(
-            "  {:<18} {:>6} {:>14} {:>14} {:>16} {:>16} {:>14} {:>8} {:>7.1} {:>7.1}",
+            "  {:<18} {:>6} {:>14} {:>14} {:>16} {:>16} {:>14} {:>8} {:>7.1} {:>7.1} {:>9.1} {:>7} {:>6.1} {:>5.2}",
             s.method.name(),
             s.located,
             pair(s.e_error_mm.mean, s.e_error_mm.p95),
@@ -130,11 +154,15 @@ pub fn print_table(
             pair(s.bottom_positioning_mm.mean, s.bottom_other_mm.mean),
             excess(s),
             s.unreachable_mean,
-            s.clearance_violations_mean
+            s.clearance_violations_mean,
+            s.makespan_s.mean,
+            format!("{:+.1}%", 100.0 * s.makespan_change_s.mean / nominal_s),
+            s.conflicts_mean,
+            s.boom_violations_mean
         );
     }
     println!(
-        "  errors in mm; \"pos\" is the positioning boom's half of the face (left half for dual/fused); excess = other-side mean collar error over the positioning side's (the paper: 94 %); unreach = holes per scenario no boom reaches from the estimate; too near = drilled holes per scenario whose configuration, where the rig really stands, is closer to rock or carriage than the margins"
+        "  errors in mm; \"pos\" is the positioning boom's half of the face (left half for dual/fused); excess = other-side mean collar error over the positioning side's (the paper: 94 %); unreach = holes per scenario no boom reaches from the estimate; too near = drilled holes per scenario whose configuration, where the rig really stands, is closer to rock or carriage than the margins; makespan = mean of the scenario plans (the nominal plan's sequence re-timed), s; dT = its mean change from the nominal plan's {nominal_s:.1} s; confl = boom-to-boom conflicts per scenario plan; b2b = pairs drilled at the same time closer than the boom-to-boom margin"
     );
 }
 
@@ -158,6 +186,7 @@ pub fn summary_json(
     summary: &[MethodSummary],
     scenarios: usize,
     aimable: usize,
+    nominal_s: f64,
     a: &WhatifArgs,
 ) -> serde_json::Value {
     let methods: Vec<_> = summary
@@ -176,10 +205,15 @@ pub fn summary_json(
                 "other_side_excess_pct": if s.other_side_excess_pct.is_finite() { json!(s.other_side_excess_pct) } else { json!(null) },
                 "unreachable_mean": s.unreachable_mean,
                 "clearance_violations_mean": s.clearance_violations_mean,
+                "plan_failed": s.plan_failed,
+                "makespan_s": spread_json(&s.makespan_s),
+                "makespan_change_s": spread_json(&s.makespan_change_s),
+                "conflicts_mean": s.conflicts_mean,
+                "boom_violations_mean": s.boom_violations_mean,
             })
         })
         .collect();
-    json!({"scenarios": scenarios, "aimable": aimable, "seed": a.seed, "methods": methods})
+    json!({"scenarios": scenarios, "aimable": aimable, "seed": a.seed, "nominal_makespan_s": nominal_s, "methods": methods})
 }
 
 /// Mean other-side collar error per muck height, one line per method.

@@ -124,7 +124,7 @@ pub fn target_z(face: &Face, site: &Site, round_mm: f64) -> f64 {
     face.z_at(half).max(face.z_at(-half)) + round_mm
 }
 
-fn depth_input(holes: &[PlacedHole], z_target: f64, s: &PlanningSettings) -> DepthInput {
+pub(crate) fn depth_input(holes: &[PlacedHole], z_target: f64, s: &PlanningSettings) -> DepthInput {
     let inputs = holes
         .iter()
         .map(|h| HoleInput {

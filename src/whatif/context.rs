@@ -1,9 +1,10 @@
 //! What a sweep shares: rig, site, pattern, track geometry, noise, methods, IK settings and
-//! the IK warm starts from a nominal pose (the "nominal plan" the issue suggests: every
-//! scenario's hole targets start from it, which makes the per-hole IK about 4× faster).
+//! the nominal plan (the full plan at [`nominal_scenario`], made once: every scenario plan
+//! is warm-started from its joints and re-times its sequence, see [`super::nominal`]).
 
 use super::execute::WarmStarts;
 use super::method::WhatifMethod;
+use super::nominal::{NominalError, NominalPlan};
 use super::scenario::{Scenario, TrackGeometry};
 use super::sensors::{AlignmentHabit, NoiseModel};
 use crate::ik::IkOptions;
@@ -27,8 +28,11 @@ pub struct Context<'a> {
     pub methods: Vec<WhatifMethod>,
     /// IK settings for the hole targets.
     pub ik: IkOptions,
-    /// IK warm starts from the nominal pose.
+    /// IK warm starts for the plan-free [`super::execute::execute`]: the nominal plan's
+    /// joints.
     pub warm: WarmStarts,
+    /// The full plan at the nominal scenario.
+    pub nominal: NominalPlan,
     /// How the operator aligns the booms (the free turn about each laser).
     pub habit: AlignmentHabit,
 }
@@ -66,20 +70,24 @@ pub fn hole_ik_options(rig: &Rig) -> IkOptions {
 }
 
 impl<'a> Context<'a> {
-    /// A context with the rig's IK margins, warm starts at [`nominal_scenario`] and the
-    /// paper's alignment habit.
+    /// A context with the rig's IK margins, the nominal plan at [`nominal_scenario`] on the
+    /// paper's track geometry, and the paper's alignment habit; an error if the rig cannot
+    /// be planned at the nominal scenario.
     pub fn new(
         rig: &'a Rig,
         site: &'a Site,
         pattern: &'a Pattern,
         noise: NoiseModel,
         methods: Vec<WhatifMethod>,
-    ) -> Context<'a> {
+    ) -> Result<Context<'a>, NominalError> {
         let tracks = TrackGeometry::PAPER_RIG;
         let ik = hole_ik_options(rig);
-        let nominal = nominal_scenario().carriage_in_face(rig, &tracks);
-        let warm = WarmStarts::at(rig, pattern, &nominal, &ik);
-        Context {
+        let habit = AlignmentHabit::paper(rig);
+        let nominal = NominalPlan::new(rig, site, pattern, &nominal_scenario(), &tracks, &habit)?;
+        let warm = WarmStarts {
+            joints: nominal.joints.clone(),
+        };
+        Ok(Context {
             rig,
             site,
             pattern,
@@ -88,7 +96,8 @@ impl<'a> Context<'a> {
             methods,
             ik,
             warm,
-            habit: AlignmentHabit::paper(rig),
-        }
+            nominal,
+            habit,
+        })
     }
 }

@@ -1,8 +1,12 @@
-//! One scenario through every method: sense, locate, plan on the estimate, drill on the
-//! truth, and summarise the pose and hole errors.
+//! One scenario through every method: sense, locate, plan on the estimate (the scenario
+//! plan of [`super::replan`]), drill on the truth ([`super::drill`]), and summarise the pose
+//! and hole errors, the feasibility and the makespan.
 
 use super::context::Context;
-use super::execute::{Belief, HoleOutcome, execute};
+use super::conflicts::overlapping_violations;
+use super::drill::drill_plan;
+use super::execute::{Belief, HoleOutcome};
+use super::replan::{ScenarioPlan, replan};
 use super::method::WhatifMethod;
 use super::rng::Stream;
 use super::sample::SweepSpec;
@@ -37,11 +41,23 @@ pub struct MethodOutcome {
     pub holes: Vec<HoleOutcome>,
     /// Summary of the holes by side.
     pub errors: SideErrors,
-    /// Holes neither boom can reach from the estimated pose.
+    /// Holes the scenario plan cannot give a boom: neither reaches it from the estimated
+    /// pose, or every configuration found there is too close to rock or carriage.
     pub unreachable: usize,
     /// Drilled holes whose configuration, where the rig really stands, comes closer to the
     /// rock or the carriage than the rig's margins.
     pub clearance_violations: usize,
+    /// The scenario plan's makespan, s (NaN without a plan).
+    pub makespan_s: f64,
+    /// Its change from the nominal plan's makespan, s.
+    pub makespan_change_s: f64,
+    /// Boom-to-boom conflicts between the holes the two booms were given (all active).
+    pub conflicts: usize,
+    /// Pairs of holes drilled at the same time whose configurations break the boom-to-boom
+    /// margin (the solids are in the carriage frame, so this is the same at the true pose).
+    pub boom_violations: usize,
+    /// Why the scenario could not be planned, if it could not.
+    pub plan_error: Option<String>,
 }
 
 /// A method's estimate and how far it is from the truth.
@@ -126,6 +142,11 @@ pub fn run_method(
         errors: side_errors(&[], method),
         unreachable: 0,
         clearance_violations: 0,
+        makespan_s: f64::NAN,
+        makespan_change_s: f64::NAN,
+        conflicts: 0,
+        boom_violations: 0,
+        plan_error: None,
     };
     let loc = match locate(&inputs, &method.locate_method(sensed)) {
         Ok(l) => l,
@@ -158,11 +179,43 @@ pub fn run_method(
         rotation_error_rad: rotation_angle(&(pose.rotation.inverse() * true_pose.rotation)),
         amplification: loc.dual.map(|d| d.amplification),
     });
-    out.holes = execute(ctx.rig, ctx.pattern, &belief, &ctx.warm, &ctx.ik);
+    // The planner parks each boom where it read it aligned.
+    let park: [crate::rig::JointVector; 2] = std::array::from_fn(|k| {
+        let boom = ctx.rig.boom(crate::rig::Side::BOTH[k]);
+        let r = if k == 0 { sensed.left } else { sensed.right };
+        boom.joints_from_readings(&r)
+            .unwrap_or_else(|_| boom.reference())
+    });
+    let plan = match replan(ctx, &pose, &estimated_face, &park) {
+        Ok(p) => p,
+        Err(e) => {
+            out.plan_error = Some(e.to_string());
+            return out;
+        }
+    };
+    out.holes = drill_plan(
+        ctx.rig,
+        ctx.site,
+        ctx.pattern,
+        &ctx.rig.planning,
+        &belief,
+        &plan,
+    );
     out.unreachable = out.holes.iter().filter(|h| h.boom.is_none()).count();
-    out.clearance_violations = clearance_violations(ctx, &belief, &out.holes);
+    out.clearance_violations = clearance_violations(ctx, &belief, &plan);
     out.errors = side_errors(&out.holes, method);
+    let schedule = &plan.retimed.schedule;
+    out.makespan_s = schedule.makespan_s;
+    out.makespan_change_s = schedule.makespan_s - ctx.nominal.makespan_s;
+    out.conflicts = plan.retimed.conflicts.len();
+    out.boom_violations = boom_violations(ctx, &plan);
     out
+}
+
+/// [`overlapping_violations`] of a scenario plan, with the nominal model (a boom-to-boom
+/// query does not depend on the carriage pose or the rock).
+fn boom_violations(ctx: &Context, plan: &ScenarioPlan) -> usize {
+    overlapping_violations(&ctx.nominal.model, &plan.retimed.schedule, &plan.assigned)
 }
 
 /// The hole errors split into the method's positioning side and the other side.
@@ -190,7 +243,7 @@ pub fn side_errors(holes: &[HoleOutcome], method: WhatifMethod) -> SideErrors {
 
 /// How many drilled configurations, at the true pose against the true face, come closer to
 /// rock or carriage than the rig's margins (a model that cannot be built counts none).
-fn clearance_violations(ctx: &Context, b: &Belief, holes: &[HoleOutcome]) -> usize {
+fn clearance_violations(ctx: &Context, b: &Belief, plan: &ScenarioPlan) -> usize {
     use crate::plan::clearance::ClearanceModel;
     use crate::plan::pipeline::face_plane;
     let Ok(model) = ClearanceModel::new(
@@ -202,13 +255,10 @@ fn clearance_violations(ctx: &Context, b: &Belief, holes: &[HoleOutcome]) -> usi
     ) else {
         return 0;
     };
-    holes
+    // The solids are in {C}: the plan's posed booms serve at the true pose too.
+    plan.assigned
         .iter()
-        .filter_map(|h| Some((h.boom?, h.joints?)))
-        .filter(|(side, q)| {
-            model
-                .pose(*side, q)
-                .is_ok_and(|p| !model.worst(&p, None).is_clear())
-        })
+        .flatten()
+        .filter(|a| !model.worst(&a.posed, None).is_clear())
         .count()
 }

@@ -9,11 +9,16 @@
 //! every method; [`sweep`] runs them all in parallel; [`stats`] summarises; [`paper`]
 //! reproduces Figs. 11-12. No IO.
 
+pub mod conflicts;
 pub mod context;
+pub mod drill;
 pub mod evaluate;
 pub mod execute;
 pub mod method;
+pub mod nominal;
 pub mod paper;
+pub mod replan;
+pub mod retime;
 pub mod rng;
 pub mod sample;
 pub mod scenario;
@@ -25,6 +30,8 @@ pub use context::Context;
 pub use evaluate::{Estimate, MethodOutcome, ScenarioOutcome, SideErrors, run_scenario};
 pub use execute::{Belief, HoleOutcome, WarmStarts, execute};
 pub use method::WhatifMethod;
+pub use nominal::{NominalError, NominalPlan};
+pub use replan::{ReplanError, ScenarioPlan, replan};
 pub use paper::{HoleError, ThetaPoint, hole_errors, paper_parking, theta_sweep};
 pub use sample::{Axis, SweepSpec};
 pub use scenario::{Scenario, TrackGeometry};

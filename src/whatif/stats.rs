@@ -67,6 +67,16 @@ pub struct MethodSummary {
     pub unreachable_mean: f64,
     /// Mean number of drilled holes per located scenario too close to rock or carriage.
     pub clearance_violations_mean: f64,
+    /// Scenario plans' makespans, s (located and planned scenarios).
+    pub makespan_s: Spread,
+    /// Their change from the nominal plan's makespan, s.
+    pub makespan_change_s: Spread,
+    /// Mean boom-to-boom conflicts per planned scenario.
+    pub conflicts_mean: f64,
+    /// Mean boom-to-boom violations per planned scenario (pairs drilled at the same time).
+    pub boom_violations_mean: f64,
+    /// Located scenarios the scenario plan failed on.
+    pub plan_failed: usize,
 }
 
 /// The per-method summary of `outcomes`, in the order of `methods`.
@@ -79,6 +89,8 @@ pub fn summarise(outcomes: &[ScenarioOutcome], methods: &[WhatifMethod]) -> Vec<
             let mut h = Vec::new();
             let mut cols: [Vec<f64>; 4] = Default::default();
             let (mut failed, mut unreachable, mut violations) = (0, 0usize, 0usize);
+            let (mut makespan, mut change) = (Vec::new(), Vec::new());
+            let (mut conflicts, mut boom_violations, mut plan_failed) = (0usize, 0usize, 0);
             for o in outcomes {
                 let Ok(ms) = &o.methods else {
                     continue;
@@ -93,6 +105,14 @@ pub fn summarise(outcomes: &[ScenarioOutcome], methods: &[WhatifMethod]) -> Vec<
                 h.push((est.h_mm - s.muck_mm).abs());
                 unreachable += m.unreachable;
                 violations += m.clearance_violations;
+                if m.plan_error.is_some() {
+                    plan_failed += 1;
+                } else {
+                    makespan.push(m.makespan_s);
+                    change.push(m.makespan_change_s);
+                    conflicts += m.conflicts;
+                    boom_violations += m.boom_violations;
+                }
                 for hole in m.holes.iter().filter(|x| x.boom.is_some()) {
                     let pos = usize::from(hole.half != method.positioning_side());
                     cols[pos].push(hole.collar_error_mm);
@@ -115,6 +135,11 @@ pub fn summarise(outcomes: &[ScenarioOutcome], methods: &[WhatifMethod]) -> Vec<
                     * (collar_other_mm.mean / collar_positioning_mm.mean - 1.0),
                 unreachable_mean: unreachable as f64 / e.len().max(1) as f64,
                 clearance_violations_mean: violations as f64 / e.len().max(1) as f64,
+                makespan_s: spread(&makespan),
+                makespan_change_s: spread(&change),
+                conflicts_mean: conflicts as f64 / makespan.len().max(1) as f64,
+                boom_violations_mean: boom_violations as f64 / makespan.len().max(1) as f64,
+                plan_failed,
             }
         })
         .collect()
