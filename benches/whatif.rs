@@ -1,7 +1,10 @@
-//! What-if scenarios per second on the default pattern (issue 6), one group per method:
-//! aim both booms from the true pose, add noise, locate, solve the 42 holes' IK from the
-//! estimate (warm-started from the nominal pose) and drill them by FK on the truth. One
-//! thread; `jumbo whatif` runs scenarios on every core with rayon. Goal: ≥ 500 scenarios/s.
+//! What-if scenarios per second on the default pattern (issue 6), per method: aim both
+//! booms from the true pose, add noise, locate, make the scenario plan from the estimate
+//! (depth compensation, the 42 holes' IK warm-started from the nominal plan, clearance at
+//! the estimate, boom-to-boom conflicts, the nominal sequence re-timed) and drill it by FK
+//! on the truth. `whatif_scenario`: one scenario at a time on one thread;
+//! `whatif_sweep`: batches of 64 scenarios through `sweep` on every core (rayon), as
+//! `jumbo whatif` runs them. Goal: ≥ 500 scenarios/s on the 2-core machine, plan included.
 
 use std::hint::black_box;
 use std::time::Duration;
@@ -10,7 +13,7 @@ use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_m
 use jumbo::pattern::{Limits, check, parse};
 use jumbo::rig::paper_rig;
 use jumbo::site::paper_site;
-use jumbo::whatif::{Axis, Context, NoiseModel, SweepSpec, WhatifMethod, run_scenario};
+use jumbo::whatif::{Axis, Context, NoiseModel, SweepSpec, WhatifMethod, run_scenario, sweep};
 
 const PATTERN: &str = include_str!("../patterns/paper-roadway-burn.ron");
 
@@ -64,6 +67,7 @@ fn bench(c: &mut Criterion) {
         .map(|m| (m.name().to_string(), vec![*m]))
         .collect();
     sets.push(("all-six".into(), WhatifMethod::ALL.to_vec()));
+    let mut contexts = Vec::new();
     for (name, methods) in sets {
         let Ok(ctx) = Context::new(&rig, &site, &pattern, noise, methods) else {
             return;
@@ -73,6 +77,25 @@ fn bench(c: &mut Criterion) {
             b.iter(|| {
                 i += 1;
                 black_box(run_scenario(&ctx, &spec, 7, i % 997))
+            })
+        });
+        contexts.push((name, ctx));
+    }
+    group.finish();
+    // Batches of 64 scenarios on every core: the seed changes per batch, so every batch is
+    // new scenarios.
+    let mut batch = spec.clone();
+    batch.trials = 64;
+    let mut group = c.benchmark_group("whatif_sweep");
+    group.throughput(Throughput::Elements(64));
+    group.measurement_time(Duration::from_secs(4));
+    group.sample_size(10);
+    for (name, ctx) in &contexts {
+        let mut seed = 0u64;
+        group.bench_function(BenchmarkId::from_parameter(name), |b| {
+            b.iter(|| {
+                seed += 1;
+                black_box(sweep(ctx, &batch, seed % 97, &|| {}))
             })
         });
     }

@@ -105,7 +105,10 @@ pub fn run(a: &WhatifArgs) -> Result<(), CliError> {
     }
     let aimable = outcomes.iter().filter(|o| o.methods.is_ok()).count();
     if a.json {
-        println!("{}", summary_json(&summary, outcomes.len(), aimable, nominal_s, a));
+        println!(
+            "{}",
+            summary_json(&summary, outcomes.len(), aimable, nominal_s, a)
+        );
     } else {
         print_table(
             &summary,

@@ -162,7 +162,7 @@ pub fn print_table(
         );
     }
     println!(
-        "  errors in mm; \"pos\" is the positioning boom's half of the face (left half for dual/fused); excess = other-side mean collar error over the positioning side's (the paper: 94 %); unreach = holes per scenario no boom reaches from the estimate; too near = drilled holes per scenario whose configuration, where the rig really stands, is closer to rock or carriage than the margins; makespan = mean of the scenario plans (the nominal plan's sequence re-timed), s; dT = its mean change from the nominal plan's {nominal_s:.1} s; confl = boom-to-boom conflicts per scenario plan; b2b = pairs drilled at the same time closer than the boom-to-boom margin"
+        "  errors in mm; \"pos\" is the positioning boom's half of the face (left half for dual/fused); excess = other-side mean collar error over the positioning side's (the paper: 94 %); unreach = holes per scenario the plan from the estimate gives no boom (out of reach, or too close to rock or carriage there); too near = drilled holes per scenario whose configuration, where the rig really stands, is closer to rock or carriage than the margins; makespan = mean of the scenario plans (the nominal plan's sequence re-timed), s; dT = its mean change from the nominal plan's {nominal_s:.1} s; confl = boom-to-boom conflicts per scenario plan; b2b = pairs drilled at the same time closer than the boom-to-boom margin"
     );
 }
 

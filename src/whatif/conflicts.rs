@@ -16,13 +16,22 @@
 //! than M = Σ_i R_i |q_i − q⁰_i| ([`MotionBound::travel_mm`], the bound the motion check
 //! rests on). Hence σ(q_L, q_R) ≥ σ(q⁰_L, q⁰_R) − M_L − M_R, and a pair with
 //! σ⁰ − M_L − M_R ≥ 0 keeps its margin. Every other pair, and every pair whose hole has no
-//! nominal configuration on that boom, is measured exactly. No conflict can be missed; the
-//! what-if also re-measures every pair the schedule drills at the same time, without the
-//! bound ([`overlapping_violations`]), as a check.
+//! nominal configuration on that boom, goes to a second test: the bounding capsules of the
+//! 4 × 4 solid pairs (`Solid::distance_lower_bound`, each a lower bound on that pair's
+//! signed distance); if every one is at least the larger of the two boom-to-boom margins,
+//! the pair is clear. Only what survives both is measured exactly
+//! (`ClearanceModel::boom_to_boom`). No conflict can be missed (and
+//! `tests/whatif_plan.rs` compares with a brute force); the what-if also re-measures every
+//! pair the schedule drills at the same time, without either bound
+//! ([`overlapping_violations`]), as a check.
+//!
+//! The first bound is free but weak away from the nominal (M is some 7 m per radian of the
+//! first joint), so it clears pairs mostly near the nominal scenario; the second is 16
+//! segment distances and clears the well-separated pairs elsewhere.
 
 use super::nominal::NominalPlan;
 use super::replan::Assigned;
-use crate::plan::clearance::ClearanceModel;
+use crate::plan::clearance::{ClearanceModel, PosedBoom};
 use crate::plan::sequence::{Conflict, Schedule};
 use crate::rig::Side;
 
@@ -59,7 +68,7 @@ pub fn scenario_conflicts(
             } else {
                 f64::NEG_INFINITY
             };
-            if bound >= 0.0 {
+            if bound >= 0.0 || capsules_clear(model, &la.posed, &rb.posed) {
                 continue;
             }
             queries += 1;
@@ -69,6 +78,17 @@ pub fn scenario_conflicts(
         }
     }
     (conflicts, queries)
+}
+
+/// Whether the bounding capsules of every solid pair keep the larger boom-to-boom margin.
+fn capsules_clear(model: &ClearanceModel, a: &PosedBoom, b: &PosedBoom) -> bool {
+    let m = model.margins();
+    let margin = m.boom_to_boom_mm.max(m.arm_to_arm_mm);
+    a.solids().iter().all(|sa| {
+        b.solids()
+            .iter()
+            .all(|sb| sa.distance_lower_bound(sb) >= margin)
+    })
 }
 
 /// Pairs the schedule drills at the same time (their drilling intervals overlap) that break

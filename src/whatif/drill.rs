@@ -61,8 +61,7 @@ pub fn drill_plan(
             out.boom = Some(a.side);
             out.joints = Some(a.joints);
             out.collar_error_mm = (drilled - d.collar_in_face_mm).norm();
-            out.bottom_error_mm =
-                ((drilled + axis * plan.lengths_mm[i]) - design_bottom).norm();
+            out.bottom_error_mm = ((drilled + axis * plan.lengths_mm[i]) - design_bottom).norm();
             out
         })
         .collect()

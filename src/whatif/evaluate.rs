@@ -2,12 +2,12 @@
 //! plan of [`super::replan`]), drill on the truth ([`super::drill`]), and summarise the pose
 //! and hole errors, the feasibility and the makespan.
 
-use super::context::Context;
 use super::conflicts::overlapping_violations;
+use super::context::Context;
 use super::drill::drill_plan;
 use super::execute::{Belief, HoleOutcome};
-use super::replan::{ScenarioPlan, replan};
 use super::method::WhatifMethod;
+use super::replan::{ScenarioPlan, replan};
 use super::rng::Stream;
 use super::sample::SweepSpec;
 use super::scenario::Scenario;

@@ -1,4 +1,7 @@
-//! The hole error: plan joint targets from the ESTIMATED pose, drill them on the TRUE pose.
+//! The plan-free hole error: joint targets from the ESTIMATED pose for the design lengths,
+//! drilled on the TRUE pose. (`jumbo whatif` drills the scenario plan instead, with
+//! [`super::drill`]; this is the same measurement without planning, kept for callers that
+//! want positioning error alone.)
 //!
 //! For each hole the planner places the collar on the face it believes in (the located face,
 //! or a flat face through the aligned laser for a single-boom method), expresses collar and

@@ -4,10 +4,14 @@
 //! A [`scenario`] is the truth (park distance, yaw, muck height and its left/right and
 //! front/back differences, the face at the right laser); [`sample`] says which scenarios a
 //! sweep visits, each with its own [`rng`] stream; [`sensors`] aims both booms from the true
-//! pose and adds noise; [`method`] names the compared methods; [`context`] holds what a sweep shares; [`execute`] plans the holes
-//! from the estimate and drills them on the truth; [`evaluate`] runs one scenario through
-//! every method; [`sweep`] runs them all in parallel; [`stats`] summarises; [`paper`]
-//! reproduces Figs. 11-12. No IO.
+//! pose and adds noise; [`method`] names the compared methods; [`context`] holds what a
+//! sweep shares, including the [`nominal`] plan (the full plan once, at a nominal scenario);
+//! [`replan`] makes each scenario's plan from the estimate, warm-started from it, with
+//! [`conflicts`] (boom-to-boom, pruned conservatively) and [`retime`] (the nominal sequence
+//! re-timed); [`drill`] drills that plan on the truth by FK ([`execute`] is the plan-free
+//! version: design lengths, each hole's own half's boom); [`evaluate`] runs one scenario
+//! through every method; [`sweep`] runs them all in parallel; [`stats`] summarises;
+//! [`paper`] reproduces Figs. 11-13. No IO.
 
 pub mod conflicts;
 pub mod context;
@@ -31,8 +35,8 @@ pub use evaluate::{Estimate, MethodOutcome, ScenarioOutcome, SideErrors, run_sce
 pub use execute::{Belief, HoleOutcome, WarmStarts, execute};
 pub use method::WhatifMethod;
 pub use nominal::{NominalError, NominalPlan};
-pub use replan::{ReplanError, ScenarioPlan, replan};
 pub use paper::{HoleError, ThetaPoint, hole_errors, paper_parking, theta_sweep};
+pub use replan::{ReplanError, ScenarioPlan, replan};
 pub use sample::{Axis, SweepSpec};
 pub use scenario::{Scenario, TrackGeometry};
 pub use sensors::{NoiseModel, Sensed};

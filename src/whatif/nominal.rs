@@ -16,6 +16,7 @@ use std::collections::HashMap;
 use super::scenario::{Scenario, TrackGeometry};
 use super::sensors::{AlignmentHabit, ideal_readings};
 use crate::face::Face;
+use crate::ik::solve;
 use crate::ik::{AimError, IkOptions};
 use crate::kinematics::Pose;
 use crate::pattern::Pattern;
@@ -24,7 +25,6 @@ use crate::plan::collars::place;
 use crate::plan::pairs::static_clearance;
 use crate::plan::pipeline::{PlanError, PlanRequest, face_plane, plan};
 use crate::plan::sequence::Sequence;
-use crate::ik::solve;
 use crate::plan::targets::{alternative_preferences, hole_task, joint_targets};
 use crate::rig::{JointVector, Rig, Side};
 use crate::site::Site;
@@ -42,9 +42,7 @@ pub enum NominalError {
     #[error("nominal clearance: {0}")]
     Clearance(#[from] ClearanceError),
     /// The re-solved targets disagree with the plan's schedule instance (a bug).
-    #[error(
-        "nominal plan: hole {hole} on the {side} boom is {ours} here but {theirs} in the plan"
-    )]
+    #[error("nominal plan: hole {hole} on the {side} boom is {ours} here but {theirs} in the plan")]
     Inconsistent {
         /// Hole index.
         hole: usize,
@@ -131,13 +129,8 @@ impl NominalPlan {
             ..IkOptions::default()
         };
         let mut targets = joint_targets(rig, &pose, &holes, &ik);
-        let model = ClearanceModel::new(
-            rig,
-            &s.clearance,
-            &site.profile,
-            &face_plane(&face),
-            &pose,
-        )?;
+        let model =
+            ClearanceModel::new(rig, &s.clearance, &site.profile, &face_plane(&face), &pose)?;
         let posed = static_clearance(&model, &req, &holes, &ik, &mut targets)?;
         let word = |b: bool| if b { "reachable" } else { "unreachable" };
         for (h, pair) in targets.iter().enumerate() {

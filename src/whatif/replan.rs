@@ -28,9 +28,9 @@
 //! the IK tolerances are 1e-9 mm / 1e-12 rad with no null-space refinement (so that a
 //! noise-free what-if is exact), where the full plan refines towards the reference.
 
+use super::conflicts::scenario_conflicts;
 use super::context::Context;
 use super::nominal::NominalPlan;
-use super::conflicts::scenario_conflicts;
 use super::retime::{Retimed, retime};
 use crate::face::Face;
 use crate::ik::{IkOptions, solve};
@@ -144,7 +144,16 @@ pub fn replan(
         .map(|h| hole_target(ctx, nominal, &model, estimated_pose, h, &alternatives))
         .collect::<Result<Vec<_>, _>>()?;
     let (conflicts, pair_queries) = scenario_conflicts(&model, nominal, &assigned);
-    let retimed = retime(ctx.rig, &s.timing, nominal, &holes, &lengths_mm, &assigned, park, conflicts)?;
+    let retimed = retime(
+        ctx.rig,
+        &s.timing,
+        nominal,
+        &holes,
+        &lengths_mm,
+        &assigned,
+        park,
+        conflicts,
+    )?;
     Ok(ScenarioPlan {
         holes,
         lengths_mm,

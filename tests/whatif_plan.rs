@@ -1,0 +1,207 @@
+//! The what-if's scenario plan: at the nominal scenario it agrees with the full plan and
+//! changes nothing; its conflict pruning finds every conflict a brute force finds; and the
+//! holes out of reach grow with the muck.
+
+use jumbo::face::Face;
+use jumbo::pattern::{Limits, Pattern, check, parse};
+use jumbo::plan::pipeline::{PlanRequest, plan};
+use jumbo::rig::{Side, paper_rig};
+use jumbo::site::paper_site;
+use jumbo::whatif::conflicts::scenario_conflicts;
+use jumbo::whatif::context::nominal_scenario;
+use jumbo::whatif::evaluate::run_method;
+use jumbo::whatif::rng::Stream;
+use jumbo::whatif::sensors::sense_scenario;
+use jumbo::whatif::{Axis, Context, NoiseModel, SweepSpec, WhatifMethod, paper_parking, replan};
+use nalgebra::{Point3, Translation3};
+
+const PATTERN: &str = include_str!("../patterns/paper-roadway-burn.ron");
+
+fn pattern() -> Pattern {
+    let parsed = parse(PATTERN, "paper-roadway-burn.ron").unwrap();
+    check(&parsed.file, &Limits::default()).pattern.unwrap()
+}
+
+#[test]
+fn zero_noise_at_the_nominal_scenario_is_exact_and_keeps_the_makespan() {
+    let (rig, site, pattern) = (paper_rig(), paper_site(), pattern());
+    let methods = vec![WhatifMethod::Dual, WhatifMethod::Fused];
+    let ctx = Context::new(&rig, &site, &pattern, NoiseModel::default(), methods).unwrap();
+    let scenario = nominal_scenario();
+    let truth = scenario.carriage_in_face(&rig, &ctx.tracks);
+    let mut s = Stream::for_scenario(1, 0);
+    let sensed = sense_scenario(
+        &rig, &site, &truth, &scenario, &ctx.noise, &ctx.habit, &mut s,
+    )
+    .unwrap();
+    for &m in &ctx.methods {
+        let out = run_method(&ctx, &scenario, &truth, &sensed, m);
+        assert!(out.plan_error.is_none(), "{:?}", out.plan_error);
+        assert!(
+            out.makespan_change_s.abs() < 1e-3,
+            "{}: {} s",
+            m.name(),
+            out.makespan_change_s
+        );
+        assert_eq!(out.boom_violations, 0);
+        let drilled: Vec<_> = out.holes.iter().filter(|h| h.boom.is_some()).collect();
+        assert_eq!(drilled.len() + out.unreachable, pattern.holes.len());
+        let nominal_drilled = ctx.nominal.boom.iter().filter(|b| b.is_some()).count();
+        assert_eq!(drilled.len(), nominal_drilled, "{}", m.name());
+        for h in drilled {
+            assert!(
+                h.collar_error_mm < 1e-6 && h.bottom_error_mm < 1e-6,
+                "{} {h:?}",
+                m.name()
+            );
+        }
+    }
+}
+
+/// The full plan and the scenario plan on the same pose, face and park.
+fn compare_with_full_plan(scenario: &jumbo::whatif::Scenario, same_sequence: bool) {
+    let (rig, site, pattern) = (paper_rig(), paper_site(), pattern());
+    let ctx = Context::new(&rig, &site, &pattern, NoiseModel::default(), vec![]).unwrap();
+    let pose = scenario.carriage_in_face(&rig, &ctx.tracks);
+    let park = ctx.nominal.park;
+    let req = PlanRequest {
+        rig: &rig,
+        site: &site,
+        pattern: &pattern,
+        carriage_in_face: pose,
+        left_ahead_mm: scenario.left_ahead_mm,
+        method: "dual",
+        park,
+        settings: &rig.planning,
+    };
+    let full = plan(&req).unwrap();
+    let face = Face::through_lasers(site.laser_left, site.laser_right, scenario.left_ahead_mm);
+    let ours = replan(&ctx, &pose, &face, &park).unwrap();
+    for (i, d) in full.depth.holes.iter().enumerate() {
+        assert!(
+            (d.length_mm - ours.lengths_mm[i]).abs() < 1e-6,
+            "hole {i}: {} vs {}",
+            d.length_mm,
+            ours.lengths_mm[i]
+        );
+    }
+    let mut both = 0;
+    for ph in &full.file.holes {
+        let i = pattern.holes.iter().position(|h| h.id == ph.id).unwrap();
+        let Some(a) = &ours.assigned[i] else {
+            assert!(!same_sequence, "{} dropped", ph.id);
+            continue;
+        };
+        both += 1;
+        let boom = rig.boom(a.side);
+        let bit = (pose * Translation3::from(boom.base_in_carriage) * boom.feed_in_base(&a.joints))
+            * Point3::origin();
+        let collar = Point3::from(nalgebra::Vector3::from(ph.collar_mm));
+        assert!(
+            (bit - collar).norm() < 1e-6,
+            "{}: {}",
+            ph.id,
+            (bit - collar).norm()
+        );
+        if same_sequence {
+            assert_eq!(a.side, ph.boom, "{}", ph.id);
+        }
+    }
+    assert!(both >= 15, "{both} holes in both plans");
+    if same_sequence {
+        assert_eq!(both, ours.assigned.iter().flatten().count());
+        let (a, b) = (ours.retimed.schedule.makespan_s, full.schedule.makespan_s);
+        assert!((a - b).abs() < 1e-3, "makespan {a} vs the full plan's {b}");
+    }
+}
+
+#[test]
+fn at_the_nominal_scenario_the_scenario_plan_agrees_with_the_full_plan() {
+    compare_with_full_plan(&nominal_scenario(), true);
+}
+
+#[test]
+fn on_an_uneven_face_the_lengths_and_collars_agree_with_the_full_plan() {
+    compare_with_full_plan(&paper_parking(), false);
+}
+
+fn spec(muck: Axis, trials: usize) -> SweepSpec {
+    let u = |lo: f64, hi: f64| Axis::Uniform { lo, hi };
+    SweepSpec {
+        muck_mm: muck,
+        muck_left_minus_right_mm: u(-150.0, 150.0),
+        muck_front_minus_back_mm: u(-100.0, 100.0),
+        park_distance_mm: u(4800.0, 5500.0),
+        yaw_rad: u(-0.05, 0.05),
+        offset_mm: u(-300.0, 300.0),
+        left_ahead_mm: u(-200.0, 200.0),
+        trials,
+    }
+}
+
+#[test]
+fn the_pruned_conflicts_are_the_brute_force_conflicts() {
+    let (rig, site, pattern) = (paper_rig(), paper_site(), pattern());
+    let ctx = Context::new(&rig, &site, &pattern, NoiseModel::default(), vec![]).unwrap();
+    let spec = spec(Axis::Uniform { lo: 0.0, hi: 800.0 }, 12);
+    let mut pruned_any = false;
+    for i in 0..spec.len() as u64 {
+        let scenario = spec.scenario(i, &mut Stream::for_scenario(5, i));
+        let pose = scenario.carriage_in_face(&rig, &ctx.tracks);
+        let plan = replan(&ctx, &pose, &scenario.face(&site), &ctx.nominal.park).unwrap();
+        let (pruned, queries) =
+            scenario_conflicts(&ctx.nominal.model, &ctx.nominal, &plan.assigned);
+        let on = |s: Side| {
+            plan.assigned
+                .iter()
+                .enumerate()
+                .filter_map(move |(h, a)| a.as_ref().filter(|a| a.side == s).map(|a| (h, a)))
+        };
+        let mut brute = Vec::new();
+        let mut pairs = 0;
+        for (a, la) in on(Side::Left) {
+            for (b, rb) in on(Side::Right) {
+                pairs += 1;
+                if !ctx
+                    .nominal
+                    .model
+                    .boom_to_boom(&la.posed, &rb.posed)
+                    .is_clear()
+                {
+                    brute.push((a, b));
+                }
+            }
+        }
+        let got: Vec<_> = pruned.iter().map(|c| (c.left, c.right)).collect();
+        assert_eq!(got, brute, "scenario {i}");
+        assert!(!brute.is_empty());
+        pruned_any |= queries < pairs;
+    }
+    assert!(pruned_any, "the bound never saved a query");
+}
+
+#[test]
+fn more_muck_puts_more_holes_out_of_reach() {
+    let (rig, site, pattern) = (paper_rig(), paper_site(), pattern());
+    let methods = vec![WhatifMethod::Fused];
+    let ctx = Context::new(&rig, &site, &pattern, NoiseModel::default(), methods).unwrap();
+    let spec = spec(Axis::Grid(vec![100.0, 450.0, 800.0]), 10);
+    let out = jumbo::whatif::sweep(&ctx, &spec, 9, &|| {});
+    let mut sum = [0.0; 3];
+    let mut n = [0usize; 3];
+    for o in &out {
+        let Ok(ms) = &o.methods else { continue };
+        let k = [100.0, 450.0, 800.0]
+            .iter()
+            .position(|&m| m == o.scenario.muck_mm)
+            .unwrap();
+        sum[k] += ms[0].unreachable as f64;
+        n[k] += 1;
+    }
+    let mean: Vec<f64> = (0..3).map(|k| sum[k] / n[k].max(1) as f64).collect();
+    assert!(n.iter().all(|&c| c >= 5), "{n:?} aimable scenarios");
+    assert!(
+        mean[2] > mean[0] + 0.5 && mean[2] >= mean[1],
+        "unreachable per scenario at 100/450/800 mm of muck: {mean:?}"
+    );
+}
