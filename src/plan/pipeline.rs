@@ -158,7 +158,7 @@ pub fn stow_joints(
     })
 }
 
-fn depth_input(holes: &[PlacedHole], z_target: f64, s: &PlanningSettings) -> DepthInput {
+pub(crate) fn depth_input(holes: &[PlacedHole], z_target: f64, s: &PlanningSettings) -> DepthInput {
     let inputs = holes
         .iter()
         .map(|h| HoleInput {
