@@ -37,11 +37,9 @@ fn instance() -> impl Strategy<Value = TimelineProblem> {
                     }
                 }
             }
-            let reference = [vec![0.0; a0], vec![0.0; a1]];
             TimelineProblem {
                 chains,
                 conflicts,
-                reference,
                 max_flips: 50,
             }
         })

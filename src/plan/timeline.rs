@@ -72,8 +72,6 @@ pub struct Timeline {
     pub park_warnings: Vec<String>,
     /// Times and orientation.
     pub safe: SafeTimes,
-    /// The reference times the construction followed.
-    pub reference: [Vec<f64>; 2],
     /// The flip limit used.
     pub max_flips: usize,
 }
@@ -84,7 +82,6 @@ impl Timeline {
         TimelineProblem {
             chains: self.chains.clone(),
             conflicts: self.conflicts.clone(),
-            reference: self.reference.clone(),
             max_flips: self.max_flips,
         }
     }
@@ -181,12 +178,10 @@ pub(crate) fn safe_timeline(
         .try_into()
         .map_err(|_| PlanError::Internal("two chains".into()))?;
     let chains = [left, right];
-    let reference = reference_times(&chains, schedule, &orders);
     let max_flips = req.settings.search.max_nodes.min(MAX_FLIPS);
     let inp = SafeInput {
         chains: chains.clone(),
         conflicts: &conflicts,
-        reference: &reference,
         max_flips,
     };
     Ok(match safe_timing(&inp) {
@@ -197,7 +192,6 @@ pub(crate) fn safe_timeline(
             conflicts,
             counts,
             safe: *safe,
-            reference,
             max_flips,
         }),
         SafeOutcome::Unresolved { conflict, reason } => {
@@ -327,39 +321,4 @@ fn find_conflicts(
         out.push(c);
     }
     Ok((out, parks, counts))
-}
-
-/// The search's drilling-only schedule as event times: arrive at each start, leave just in
-/// time for the next one, go back to park after the last.
-fn reference_times(
-    chains: &[BoomChain; 2],
-    schedule: &Schedule,
-    orders: &[Vec<usize>; 2],
-) -> [Vec<f64>; 2] {
-    std::array::from_fn(|k| {
-        let chain = &chains[k];
-        let m = chain.holes();
-        if m == 0 {
-            return vec![0.0];
-        }
-        let start = |i: usize| {
-            schedule
-                .holes
-                .iter()
-                .find(|h| h.hole == orders[k][i])
-                .map_or(0.0, |h| h.start_s)
-        };
-        let mut t = vec![0.0; chain.activities()];
-        t[1] = (start(0) - chain.transit_s[0]).max(0.0);
-        for i in 0..m {
-            t[2 * i + 2] = start(i);
-            t[2 * i + 3] = if i + 1 < m {
-                start(i + 1) - chain.transit_s[i + 1]
-            } else {
-                start(i) + chain.drill_s[i]
-            };
-        }
-        t[2 * m + 2] = t[2 * m + 1] + chain.transit_s[m];
-        t
-    })
 }

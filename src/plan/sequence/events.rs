@@ -197,18 +197,6 @@ impl EventGraph {
         }
     }
 
-    /// Earliest times after adding edges to a graph whose earliest times were `times`:
-    /// relaxation restarts only from the new edges' tails (as returned by [`Self::orient`]),
-    /// since every other constraint already holds and times only grow.
-    pub fn resolve_from(&self, times: &[Vec<f64>; BOOMS], tails: &[(usize, usize)]) -> EventTiming {
-        let mut t: Vec<f64> = times.iter().flatten().copied().collect();
-        let seeds: Vec<usize> = tails.iter().map(|&(k, j)| self.node(k, j)).collect();
-        match self.relax(&mut t, &seeds) {
-            Ok(()) => EventTiming::Feasible(self.split(&t)),
-            Err(cycle) => EventTiming::Cycle(cycle),
-        }
-    }
-
     fn split(&self, t: &[f64]) -> [Vec<f64>; BOOMS] {
         std::array::from_fn(|k| {
             let a = self.offset[k];

@@ -28,8 +28,6 @@ pub struct SafeInput<'a> {
     pub chains: [BoomChain; BOOMS],
     /// Activity pairs that may not overlap.
     pub conflicts: &'a [ActivityConflict],
-    /// Reference event times (same shape as the chains' events), for the insertion order.
-    pub reference: &'a [Vec<f64>; BOOMS],
     /// Flip evaluations at most.
     pub max_flips: usize,
 }
@@ -42,8 +40,6 @@ pub struct TimelineProblem {
     pub chains: [BoomChain; BOOMS],
     /// Activity pairs that may not overlap.
     pub conflicts: Vec<ActivityConflict>,
-    /// Reference event times.
-    pub reference: [Vec<f64>; BOOMS],
     /// Flip evaluations at most.
     pub max_flips: usize,
 }
@@ -54,7 +50,6 @@ impl TimelineProblem {
         safe_timing(&SafeInput {
             chains: self.chains.clone(),
             conflicts: &self.conflicts,
-            reference: &self.reference,
             max_flips: self.max_flips,
         })
     }
@@ -67,8 +62,6 @@ pub struct SafeStats {
     pub conflicts: usize,
     /// Of those, the ones that bind in the final times.
     pub binding: usize,
-    /// Orientations timed during construction.
-    pub insertions_timed: usize,
     /// Flips timed and kept.
     pub flips: (usize, usize),
 }
@@ -149,7 +142,6 @@ pub fn safe_timing(inp: &SafeInput) -> SafeOutcome {
             };
         }
     };
-    stats.insertions_timed = 1;
     flips(inp, &mut g, &mut times, &mut left_first, &mut stats);
     stats.binding = (0..n)
         .filter(|&id| binding(inp, &times, &left_first, id))
@@ -240,11 +232,9 @@ mod tests {
     fn two_booms_whose_stays_all_conflict_take_turns() {
         let chains = [chain(&[10.0], &[1.0, 1.0]), chain(&[10.0], &[1.0, 1.0])];
         let conflicts = [ActivityConflict { left: 2, right: 2 }];
-        let reference = [vec![0.0; 5], vec![0.0; 5]];
         let inp = SafeInput {
             chains,
             conflicts: &conflicts,
-            reference: &reference,
             max_flips: 10,
         };
         let SafeOutcome::Timed(t) = safe_timing(&inp) else {
@@ -262,11 +252,9 @@ mod tests {
         // into its hole (activity 1, 1 s): one waits for the other's move, not its drilling.
         let chains = [chain(&[100.0], &[1.0, 1.0]), chain(&[100.0], &[5.0, 5.0])];
         let conflicts = [ActivityConflict { left: 1, right: 1 }];
-        let reference = [vec![0.0; 5], vec![0.0; 5]];
         let inp = SafeInput {
             chains,
             conflicts: &conflicts,
-            reference: &reference,
             max_flips: 10,
         };
         let SafeOutcome::Timed(t) = safe_timing(&inp) else {
@@ -282,11 +270,9 @@ mod tests {
         // stay: no timing can keep them apart.
         let chains = [chain(&[10.0], &[1.0, 1.0]), chain(&[], &[])];
         let conflicts = [ActivityConflict { left: 2, right: 0 }];
-        let reference = [vec![0.0; 5], vec![0.0]];
         let inp = SafeInput {
             chains,
             conflicts: &conflicts,
-            reference: &reference,
             max_flips: 10,
         };
         assert!(matches!(safe_timing(&inp), SafeOutcome::Unresolved { .. }));
