@@ -4,9 +4,9 @@
 //!
 //! **Construction.** The deadlock-free walk of [`super::walk`] orders every conflicting
 //! pair; the event graph with that orientation gives the earliest times (no later than the
-//! walk's, which satisfy it). The walk only fails when the very start is unsafe: neither boom
-//! can finish its holes while the other stands at park. That is reported as
-//! [`SafeOutcome::Unresolved`].
+//! walk's, which satisfy it). The walk only fails when no interleaving of single steps
+//! leads from both booms at park to both back at park without a conflicting pair
+//! overlapping. That is reported as [`SafeOutcome::Unresolved`].
 //!
 //! **Improvement.** Flips of *binding* conflicts (the second activity starts exactly when
 //! the first ends), each timed from scratch and kept if better, up to an evaluation limit;
@@ -113,8 +113,8 @@ pub fn safe_timing(inp: &SafeInput) -> SafeOutcome {
     let Some(walked) = walk(&inp.chains, inp.conflicts) else {
         return SafeOutcome::Unresolved {
             conflict: usize::MAX,
-            reason: "with both booms at park, neither can drill all its holes while the other \
-                     stands still (the park configurations conflict with its work)"
+            reason: "no interleaving of the two rounds, one move at a time, keeps every \
+                     conflicting pair apart from the start at park to the end at park"
                 .into(),
         };
     };

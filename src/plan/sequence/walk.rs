@@ -3,14 +3,19 @@
 //! and never entering a state from which the round cannot be finished.
 //!
 //! A state is where each boom stands now (an open activity: a park or a stay, whose end is
-//! not decided yet). A step of boom k is its next transit and the stay (or final park) it
-//! leads to. It is *blocked* when either conflicts with where the other boom stands now;
-//! otherwise it starts when k has drilled its current hole and after every conflicting
-//! activity of the other boom that has ended. A state is *safe* when one boom can finish all
-//! its remaining activities while the other stands still, and the other can then finish
-//! with the first back at park (a witness, as in the banker's algorithm). Only steps into
-//! safe states are taken, so from a safe start there is always a step: the witness's next
-//! one. Among the allowed steps, the earliest goes (left on a tie).
+//! not decided yet): a cell (a, b) of the *progress grid* of the two chains. A step of boom
+//! k is its next transit and the stay (or final park) it leads to, taken while the other
+//! boom stands still. It is *blocked* when either activity conflicts with where the other
+//! boom stands; otherwise it starts when k has drilled its current hole and after every
+//! conflicting activity of the other boom that has ended.
+//!
+//! A state is *finishable* when some sequence of unblocked steps leads from it to both booms
+//! back at their final parks: a monotone path through the grid that avoids the blocked
+//! steps. One backward pass over the grid decides this for every cell exactly (it is
+//! reachability in a DAG), so the rule is necessary as well as sufficient within the
+//! one-step-at-a-time model, unlike a witness that lets one boom finish while the other
+//! stands still. Only steps into finishable states are taken, so from a finishable start
+//! there is always a step. Among the allowed steps, the earliest goes (left on a tie).
 //!
 //! Every conflicting pair is kept apart in the walk's times, so its orientation is feasible;
 //! [`super::safe`] then takes the earliest times of that orientation and improves it.
@@ -46,19 +51,41 @@ impl ConflictTable {
     }
 }
 
-/// Whether boom `k` can do all its activities after `from` while the other stands at
-/// `other_at`, and the other can then do all of its own with `k` at its final park.
-fn witness(t: &ConflictTable, last: [usize; BOOMS], cur: [usize; BOOMS], k: usize) -> bool {
-    let o = 1 - k;
-    ((cur[k] + 1)..=last[k]).all(|a| !t.clash(k, a, cur[o]))
-        && ((cur[o] + 1)..=last[o]).all(|b| !t.clash(o, b, last[k]))
+/// Which standing cells of the progress grid the round can be finished from.
+pub struct Finishable {
+    rows: usize,
+    ok: Vec<bool>,
 }
 
-fn safe(t: &ConflictTable, last: [usize; BOOMS], cur: [usize; BOOMS]) -> bool {
-    witness(t, last, cur, 0) || witness(t, last, cur, 1)
+impl Finishable {
+    /// One backward pass: a cell is finishable when its two configurations do not clash and
+    /// it is the final cell, or an unblocked step of either boom leads to a finishable cell.
+    pub fn new(t: &ConflictTable, last: [usize; BOOMS]) -> Finishable {
+        let (na, nb) = (last[0] / 2 + 1, last[1] / 2 + 1);
+        let mut ok = vec![false; na * nb];
+        for ia in (0..na).rev() {
+            for ib in (0..nb).rev() {
+                let (a, b) = (2 * ia, 2 * ib);
+                if t.clash(0, a, b) {
+                    continue;
+                }
+                let done = ia + 1 == na && ib + 1 == nb;
+                let left = ia + 1 < na && !t.clash(0, a + 1, b) && ok[(ia + 1) * nb + ib];
+                let right = ib + 1 < nb && !t.clash(1, b + 1, a) && ok[ia * nb + ib + 1];
+                ok[ia * nb + ib] = done || left || right;
+            }
+        }
+        Finishable { rows: nb, ok }
+    }
+
+    /// Whether the round can be finished with the booms standing at activities `cur`.
+    pub fn at(&self, cur: [usize; BOOMS]) -> bool {
+        self.ok[(cur[0] / 2) * self.rows + cur[1] / 2]
+    }
 }
 
-/// Walks the chains; `None` if even the start (both booms at park) is unsafe.
+/// Walks the chains; `None` if the round cannot be finished from the start (both booms at
+/// park).
 pub fn walk(
     chains: &[BoomChain; BOOMS],
     conflicts: &[ActivityConflict],
@@ -68,7 +95,8 @@ pub fn walk(
     let last = [acts[0] - 1, acts[1] - 1];
     let mut cur = [0usize; BOOMS];
     let mut start: [Vec<f64>; BOOMS] = [vec![0.0; acts[0]], vec![0.0; acts[1]]];
-    if !safe(&table, last, cur) {
+    let finishable = Finishable::new(&table, last);
+    if !finishable.at(cur) {
         return None;
     }
     while cur[0] < last[0] || cur[1] < last[1] {
@@ -85,7 +113,7 @@ pub fn walk(
             }
             let mut next = cur;
             next[k] = st;
-            if !safe(&table, last, next) {
+            if !finishable.at(next) {
                 continue;
             }
             let chain = &chains[k];
@@ -109,7 +137,7 @@ pub fn walk(
                 best = Some((t, k));
             }
         }
-        // A safe state always has the witness's step; this only guards the invariant.
+        // A finishable state always has a step into one; this only guards the invariant.
         let (t, k) = best?;
         let j = cur[k];
         start[k][j + 1] = t;
