@@ -161,7 +161,20 @@ fn dumped_problems_replay_to_the_same_answer() {
     let schedule =
         jumbo::plan::sequence::solve(&instance, &jumbo::plan::sequence::SearchSettings::default())
             .unwrap();
-    assert!((schedule.makespan_s - plan.summary.drilling_apart_s).abs() < 1e-6);
+    assert!((schedule.lower_bound.best_s - plan.summary.lower_bound_s).abs() < 1e-6);
+    // The plan's own orders, decoded keeping only drilling apart, as the summary says.
+    let mut orders: [Vec<(usize, usize)>; 2] = [Vec::new(), Vec::new()];
+    for h in &plan.holes {
+        let i = instance.holes.iter().position(|x| x.id == h.id).unwrap();
+        orders[usize::from(h.boom == jumbo::rig::Side::Right)].push((h.order, i));
+    }
+    let orders = orders.map(|mut o| {
+        o.sort_unstable();
+        o.into_iter().map(|(_, i)| i).collect::<Vec<_>>()
+    });
+    let p = jumbo::plan::sequence::model::Problem::new(&instance).unwrap();
+    let decoded = jumbo::plan::sequence::decode::Decoder::new(p.n).run(&p, &orders);
+    assert!((decoded.makespan_s - plan.summary.drilling_apart_s).abs() < 1e-6);
     let timeline: jumbo::plan::sequence::safe::TimelineProblem = serde_json::from_str(
         &std::fs::read_to_string(dir.path().join("dump/timeline.json")).unwrap(),
     )

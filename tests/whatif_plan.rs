@@ -110,7 +110,10 @@ fn compare_with_full_plan(scenario: &jumbo::whatif::Scenario, same_sequence: boo
     assert!(both >= 15, "{both} holes in both plans");
     if same_sequence {
         assert_eq!(both, ours.assigned.iter().flatten().count());
-        let (a, b) = (ours.retimed.schedule.makespan_s, full.schedule.makespan_s);
+        let (a, b) = (
+            ours.retimed.schedule.makespan_s,
+            full.timeline.drilling_apart_s,
+        );
         assert!((a - b).abs() < 1e-3, "makespan {a} vs the full plan's {b}");
     }
 }

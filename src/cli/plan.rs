@@ -181,14 +181,33 @@ fn print_report(planned: &Planned, a: &PlanArgs) {
         s.lower_bound_s,
         100.0 * s.gap
     );
+    let tl = &planned.timeline;
     println!(
         "  the same orders without the conflicts would take {:.1} s; keeping only drilling apart {:.1} s; keeping every stay and move apart (this plan) {:.1} s",
-        planned.schedule.without_conflicts_s, s.drilling_apart_s, s.makespan_s
+        tl.without_conflicts_s, s.drilling_apart_s, s.makespan_s
+    );
+    println!(
+        "  orders: the drilling-only search's ({:.1} s drilling apart) improved for the safe timeline over {} candidates ({} timed exactly, {} accepted, {} passes; {} move/standing pairs settled)",
+        planned.schedule.makespan_s,
+        tl.search.evaluations,
+        tl.search.exact,
+        tl.search.accepted,
+        tl.search.passes,
+        tl.pairs_checked
     );
     let c = &s.conflicts;
     println!(
-        "  conflicts kept apart: {} stay/stay, {} move/stay, {} move/move ({} binding); {} with a park, reported not enforced",
-        c.stay_stay, c.transit_stay, c.transit_transit, c.binding, c.park
+        "  conflicts kept apart: {} stay/stay, {} move/stay, {} move/move ({} binding); {} with a park, {}",
+        c.stay_stay,
+        c.transit_stay,
+        c.transit_transit,
+        c.binding,
+        c.park,
+        if tl.parks_enforced {
+            "kept apart too"
+        } else {
+            "reported, not enforced"
+        }
     );
     println!(
         "  utilisation: left {:.0} %, right {:.0} %; {} conflicting activity pairs; min clearance {:.0} mm",

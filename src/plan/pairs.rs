@@ -90,17 +90,25 @@ fn hole_clearance(
     Ok(row)
 }
 
+/// Every (left hole, right hole) pair measured: `distance_mm[l][r]` the boom-to-boom
+/// distance and `slack_mm[l][r]` the least distance less its margin (infinite where a boom
+/// has no configuration).
+pub(crate) struct PairTable {
+    pub distance_mm: Vec<Vec<f64>>,
+    pub slack_mm: Vec<Vec<f64>>,
+}
+
 /// Boom-to-boom distances of every (left hole, right hole) pair, and the pairs closer than
 /// the margin.
-pub(crate) fn conflicts(model: &ClearanceModel, posed: &Posed) -> (Vec<Conflict>, Vec<Vec<f64>>) {
+pub(crate) fn conflicts(model: &ClearanceModel, posed: &Posed) -> (Vec<Conflict>, PairTable) {
     use rayon::prelude::*;
     let n = posed.len();
     // One row per left hole, in parallel; rows come back in order, so the result does not
     // depend on the thread count.
-    let rows: Vec<Vec<(f64, bool)>> = (0..n)
+    let rows: Vec<Vec<(f64, f64)>> = (0..n)
         .into_par_iter()
         .map(|a| {
-            let mut row = vec![(f64::INFINITY, true); n];
+            let mut row = vec![(f64::INFINITY, f64::INFINITY); n];
             let Some((pl, _)) = &posed[a][0] else {
                 return row;
             };
@@ -110,7 +118,7 @@ pub(crate) fn conflicts(model: &ClearanceModel, posed: &Posed) -> (Vec<Conflict>
                 }
                 if let Some((pr, _)) = &posed[b][1] {
                     let c = model.boom_to_boom(pl, pr);
-                    *cell = (c.distance_mm, c.is_clear());
+                    *cell = (c.distance_mm, c.slack_mm());
                 }
             }
             row
@@ -118,15 +126,22 @@ pub(crate) fn conflicts(model: &ClearanceModel, posed: &Posed) -> (Vec<Conflict>
         .collect();
     let mut out = Vec::new();
     for (a, row) in rows.iter().enumerate() {
-        for (b, &(_, clear)) in row.iter().enumerate() {
-            if !clear {
+        for (b, &(_, slack)) in row.iter().enumerate() {
+            if slack < 0.0 {
                 out.push(Conflict { left: a, right: b });
             }
         }
     }
-    let dist = rows
-        .into_iter()
-        .map(|r| r.into_iter().map(|(d, _)| d).collect())
-        .collect();
-    (out, dist)
+    let column = |i: usize| -> Vec<Vec<f64>> {
+        rows.iter()
+            .map(|r| r.iter().map(|c| if i == 0 { c.0 } else { c.1 }).collect())
+            .collect()
+    };
+    (
+        out,
+        PairTable {
+            distance_mm: column(0),
+            slack_mm: column(1),
+        },
+    )
 }

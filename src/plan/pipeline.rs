@@ -219,7 +219,7 @@ pub fn plan(req: &PlanRequest) -> Result<Planned, PlanError> {
         &req.carriage_in_face,
     )?;
     let posed = static_clearance(&model, req, &holes, &ik, &mut targets)?;
-    let (conflicts, pair_mm) = conflicts(&model, &posed);
+    let (conflicts, pairs) = conflicts(&model, &posed);
     times.clearance_s = t.elapsed().as_secs_f64();
 
     let t = Instant::now();
@@ -230,7 +230,15 @@ pub fn plan(req: &PlanRequest) -> Result<Planned, PlanError> {
     // The chosen orders are timed so that no stay or move of one boom comes closer to the
     // other boom than the margin; moves are then checked against rock and carriage.
     let t = Instant::now();
-    let timeline = match safe_timeline(&model, req, &instance, &schedule, &targets, &posed)? {
+    let timeline = match safe_timeline(
+        &model,
+        req,
+        &instance,
+        &schedule,
+        &targets,
+        &posed,
+        &pairs.slack_mm,
+    )? {
         Ok(tl) => tl,
         Err(reason) => return Err(PlanError::Unsafe(reason)),
     };
@@ -262,7 +270,7 @@ pub fn plan(req: &PlanRequest) -> Result<Planned, PlanError> {
             depth: &depth,
             targets: &targets,
             posed: &posed,
-            pair_mm: &pair_mm,
+            pair_mm: &pairs.distance_mm,
             schedule: &schedule,
             timeline: &timeline,
         },
@@ -447,7 +455,7 @@ fn plan_file(parts: &FileParts, motion_warnings: Vec<String>) -> PlanFile {
             makespan_s: ms,
             lower_bound_s: lb,
             gap: if lb > 0.0 { (ms - lb) / lb } else { 0.0 },
-            drilling_apart_s: schedule.makespan_s,
+            drilling_apart_s: timeline.drilling_apart_s,
             utilisation: drilled.map(|d| if ms > 0.0 { d / ms } else { 0.0 }),
             conflicts_resolved: c.total(),
             conflicts: ConflictSummary {

@@ -25,6 +25,8 @@ use crate::plan::collars::place;
 use crate::plan::pairs::static_clearance;
 use crate::plan::pipeline::{PlanError, PlanRequest, face_plane, plan};
 use crate::plan::sequence::Sequence;
+use crate::plan::sequence::decode::Decoder;
+use crate::plan::sequence::model::Problem;
 use crate::plan::targets::{alternative_preferences, hole_task, joint_targets};
 use crate::rig::{JointVector, Rig, Side};
 use crate::site::Site;
@@ -179,16 +181,29 @@ impl NominalPlan {
                     .collect()
             })
             .collect();
-        let schedule = &planned.schedule;
-        let conflicts = &planned.schedule_instance.conflicts;
-        let left_first = conflicts
+        // The plan's orders are the timeline's (the safe-timeline search may change the
+        // drilling-only search's); their drilling-only orientation is the decoder's.
+        let instance = &planned.schedule_instance;
+        let problem = Problem::new(instance)
+            .map_err(|e| NominalError::Plan(PlanError::Internal(e.to_string())))?;
+        let orders = planned.timeline.orders.clone();
+        let mut decoder = Decoder::new(problem.n);
+        let decoded = decoder.run(&problem, &orders);
+        let sequence = Sequence {
+            left_first: decoder.left_first(&problem),
+            orders,
+        };
+        let left_first = instance
+            .conflicts
             .iter()
-            .zip(&schedule.sequence.left_first)
+            .zip(&sequence.left_first)
             .map(|(c, &lf)| ((c.left, c.right), lf))
             .collect();
         let mut boom = vec![None; n];
-        for sh in &schedule.holes {
-            boom[sh.hole] = Some(sh.boom);
+        for (k, side) in Side::BOTH.into_iter().enumerate() {
+            for &h in &sequence.orders[k] {
+                boom[h] = Some(side);
+            }
         }
         Ok(NominalPlan {
             scenario: *scenario,
@@ -202,10 +217,10 @@ impl NominalPlan {
             closest,
             alternatives,
             slack_mm,
-            sequence: schedule.sequence.clone(),
+            sequence,
             left_first,
             boom,
-            makespan_s: schedule.makespan_s,
+            makespan_s: decoded.makespan_s,
             bounds: [
                 MotionBound::new(&rig.left, &s.clearance.left),
                 MotionBound::new(&rig.right, &s.clearance.right),

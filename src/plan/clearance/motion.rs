@@ -131,6 +131,14 @@ impl ClearanceModel {
         })
     }
 
+    /// M of the `side` boom's straight move `from` → `to` ([`MotionBound::travel_mm`]), mm.
+    pub fn travel_mm(&self, side: Side, from: &JointVector, to: &JointVector) -> f64 {
+        match side {
+            Side::Left => self.bound_left.travel_mm(from, to),
+            Side::Right => self.bound_right.travel_mm(from, to),
+        }
+    }
+
     /// The sampling loop of [`Self::motion`], with `query` giving the clearance of one posed
     /// configuration.
     fn motion_by(

@@ -41,6 +41,9 @@ pub struct SearchSettings {
     pub flip_passes: usize,
     /// Cross-check the timing with Clarabel. Default true.
     pub lp_check: bool,
+    /// Candidate orders timed by the safe-timeline search at most
+    /// ([`super::safe_search`]); 0 keeps the drilling-only orders. Default 3000.
+    pub timeline_evaluations: usize,
 }
 
 impl Default for SearchSettings {
@@ -53,6 +56,7 @@ impl Default for SearchSettings {
             max_nodes: 100_000,
             flip_passes: 10,
             lp_check: true,
+            timeline_evaluations: 3000,
         }
     }
 }

@@ -21,68 +21,8 @@
 //! [`super::safe`] then takes the earliest times of that orientation and improves it.
 
 use super::events::{ActivityConflict, BoomChain};
+use super::grid::{ConflictTable, Finishable};
 use super::model::BOOMS;
-
-/// Conflicts as a lookup table, left activity × right activity.
-pub struct ConflictTable {
-    cols: usize,
-    bits: Vec<bool>,
-}
-
-impl ConflictTable {
-    /// The table of `conflicts` between chains with these activity counts.
-    pub fn new(activities: [usize; BOOMS], conflicts: &[ActivityConflict]) -> ConflictTable {
-        let mut bits = vec![false; activities[0] * activities[1]];
-        for c in conflicts {
-            if c.left < activities[0] && c.right < activities[1] {
-                bits[c.left * activities[1] + c.right] = true;
-            }
-        }
-        ConflictTable {
-            cols: activities[1],
-            bits,
-        }
-    }
-
-    /// Whether activity `a` of boom `k` conflicts with activity `b` of the other boom.
-    pub fn clash(&self, k: usize, a: usize, b: usize) -> bool {
-        let (l, r) = if k == 0 { (a, b) } else { (b, a) };
-        self.bits[l * self.cols + r]
-    }
-}
-
-/// Which standing cells of the progress grid the round can be finished from.
-pub struct Finishable {
-    rows: usize,
-    ok: Vec<bool>,
-}
-
-impl Finishable {
-    /// One backward pass: a cell is finishable when its two configurations do not clash and
-    /// it is the final cell, or an unblocked step of either boom leads to a finishable cell.
-    pub fn new(t: &ConflictTable, last: [usize; BOOMS]) -> Finishable {
-        let (na, nb) = (last[0] / 2 + 1, last[1] / 2 + 1);
-        let mut ok = vec![false; na * nb];
-        for ia in (0..na).rev() {
-            for ib in (0..nb).rev() {
-                let (a, b) = (2 * ia, 2 * ib);
-                if t.clash(0, a, b) {
-                    continue;
-                }
-                let done = ia + 1 == na && ib + 1 == nb;
-                let left = ia + 1 < na && !t.clash(0, a + 1, b) && ok[(ia + 1) * nb + ib];
-                let right = ib + 1 < nb && !t.clash(1, b + 1, a) && ok[ia * nb + ib + 1];
-                ok[ia * nb + ib] = done || left || right;
-            }
-        }
-        Finishable { rows: nb, ok }
-    }
-
-    /// Whether the round can be finished with the booms standing at activities `cur`.
-    pub fn at(&self, cur: [usize; BOOMS]) -> bool {
-        self.ok[(cur[0] / 2) * self.rows + cur[1] / 2]
-    }
-}
 
 /// Walks the chains; `None` if the round cannot be finished from the start (both booms at
 /// park).
@@ -91,11 +31,16 @@ pub fn walk(
     conflicts: &[ActivityConflict],
 ) -> Option<[Vec<f64>; BOOMS]> {
     let acts = [chains[0].activities(), chains[1].activities()];
-    let table = ConflictTable::new(acts, conflicts);
+    walk_table(chains, &ConflictTable::new(acts, conflicts))
+}
+
+/// Walks the chains with the conflicts of `table`.
+pub fn walk_table(chains: &[BoomChain; BOOMS], table: &ConflictTable) -> Option<[Vec<f64>; BOOMS]> {
+    let acts = [chains[0].activities(), chains[1].activities()];
     let last = [acts[0] - 1, acts[1] - 1];
     let mut cur = [0usize; BOOMS];
     let mut start: [Vec<f64>; BOOMS] = [vec![0.0; acts[0]], vec![0.0; acts[1]]];
-    let finishable = Finishable::new(&table, last);
+    let finishable = Finishable::new(table, last);
     if !finishable.at(cur) {
         return None;
     }

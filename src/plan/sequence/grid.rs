@@ -1,0 +1,168 @@
+//! The progress grid of two chains (see [`super::events`]): cell (a, b) is the left boom at
+//! activity a while the right boom is at activity b. [`ConflictTable`] marks the cells whose
+//! two activities may not overlap, [`Finishable`] the standing cells (both booms at a park or
+//! a stay) from which the round can still be finished one step at a time.
+//!
+//! A cell is marked *hard* (always kept apart) or *park* (one of the two is a park, kept
+//! apart only when the table enforces parks), so one table serves both policies of the
+//! timeline: parks enforced when the round can be finished that way, else reported.
+
+use super::events::{Activity, ActivityConflict, BoomChain};
+use super::model::BOOMS;
+
+const FREE: u8 = 0;
+const HARD: u8 = 1;
+const PARK: u8 = 2;
+
+/// Conflicts as a lookup table, left activity × right activity.
+#[derive(Debug, Clone)]
+pub struct ConflictTable {
+    cols: usize,
+    cells: Vec<u8>,
+    /// Whether conflicts with a park count.
+    pub enforce_parks: bool,
+}
+
+impl ConflictTable {
+    /// The table of `conflicts` (all hard) between chains with these activity counts.
+    pub fn new(activities: [usize; BOOMS], conflicts: &[ActivityConflict]) -> ConflictTable {
+        let mut cells = vec![FREE; activities[0] * activities[1]];
+        for c in conflicts {
+            if c.left < activities[0] && c.right < activities[1] {
+                cells[c.left * activities[1] + c.right] = HARD;
+            }
+        }
+        ConflictTable {
+            cols: activities[1],
+            cells,
+            enforce_parks: true,
+        }
+    }
+
+    /// The table of `chains` with `clash(a, b)` for every cell; cells where either activity
+    /// is a park are park cells.
+    pub fn from_fn(
+        chains: &[BoomChain; BOOMS],
+        mut clash: impl FnMut(usize, usize) -> bool,
+    ) -> ConflictTable {
+        let acts = [chains[0].activities(), chains[1].activities()];
+        let mut cells = vec![FREE; acts[0] * acts[1]];
+        for a in 0..acts[0] {
+            let park_a = matches!(chains[0].activity(a), Activity::Park);
+            for b in 0..acts[1] {
+                if clash(a, b) {
+                    let park = park_a || matches!(chains[1].activity(b), Activity::Park);
+                    cells[a * acts[1] + b] = if park { PARK } else { HARD };
+                }
+            }
+        }
+        ConflictTable {
+            cols: acts[1],
+            cells,
+            enforce_parks: true,
+        }
+    }
+
+    /// Whether activity `a` of boom `k` conflicts with activity `b` of the other boom.
+    pub fn clash(&self, k: usize, a: usize, b: usize) -> bool {
+        let (l, r) = if k == 0 { (a, b) } else { (b, a) };
+        match self.cells[l * self.cols + r] {
+            FREE => false,
+            PARK => self.enforce_parks,
+            _ => true,
+        }
+    }
+
+    /// The hard conflicts and the park conflicts, as lists.
+    pub fn conflicts(&self) -> (Vec<ActivityConflict>, Vec<ActivityConflict>) {
+        let (mut hard, mut park) = (Vec::new(), Vec::new());
+        for (i, &c) in self.cells.iter().enumerate() {
+            let ac = ActivityConflict {
+                left: i / self.cols,
+                right: i % self.cols,
+            };
+            match c {
+                HARD => hard.push(ac),
+                PARK => park.push(ac),
+                _ => {}
+            }
+        }
+        (hard, park)
+    }
+}
+
+/// Which standing cells of the progress grid the round can be finished from.
+#[derive(Debug, Clone)]
+pub struct Finishable {
+    rows: usize,
+    ok: Vec<bool>,
+}
+
+impl Finishable {
+    /// One backward pass: a cell is finishable when its two configurations do not clash and
+    /// it is the final cell, or an unblocked step of either boom (its transit and the stay
+    /// it leads to, the other standing still) leads to a finishable cell. `last` is each
+    /// chain's last activity.
+    pub fn new(t: &ConflictTable, last: [usize; BOOMS]) -> Finishable {
+        let (na, nb) = (last[0] / 2 + 1, last[1] / 2 + 1);
+        let mut ok = vec![false; na * nb];
+        for ia in (0..na).rev() {
+            for ib in (0..nb).rev() {
+                let (a, b) = (2 * ia, 2 * ib);
+                if t.clash(0, a, b) {
+                    continue;
+                }
+                let done = ia + 1 == na && ib + 1 == nb;
+                let left = ia + 1 < na && !t.clash(0, a + 1, b) && ok[(ia + 1) * nb + ib];
+                let right = ib + 1 < nb && !t.clash(1, b + 1, a) && ok[ia * nb + ib + 1];
+                ok[ia * nb + ib] = done || left || right;
+            }
+        }
+        Finishable { rows: nb, ok }
+    }
+
+    /// Whether the round can be finished with the booms standing at activities `cur`.
+    pub fn at(&self, cur: [usize; BOOMS]) -> bool {
+        self.ok[(cur[0] / 2) * self.rows + cur[1] / 2]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn chain(holes: usize) -> BoomChain {
+        BoomChain {
+            drill_s: vec![10.0; holes],
+            transit_s: vec![1.0; holes + 1],
+        }
+    }
+
+    #[test]
+    fn a_round_that_must_interleave_is_finishable() {
+        // Two holes each; the left boom's park (start and end) clashes with the right's
+        // second hole. Neither boom can do all its holes while the other stands at park,
+        // yet right 1, left 1, right 2, right home, left 2, left home works.
+        let chains = [chain(2), chain(2)];
+        let t = ConflictTable::from_fn(&chains, |a, b| (a == 0 || a == 6) && b == 4);
+        let f = Finishable::new(&t, [6, 6]);
+        assert!(f.at([0, 0]));
+        // With the left boom home, the right's second hole can never be drilled.
+        assert!(!f.at([6, 2]));
+        let mut lax = t.clone();
+        lax.enforce_parks = false;
+        assert!(Finishable::new(&lax, [6, 6]).at([6, 2]));
+    }
+
+    #[test]
+    fn park_cells_count_only_when_enforced() {
+        let chains = [chain(1), chain(1)];
+        let mut t = ConflictTable::from_fn(&chains, |a, b| a == 0 && b == 2);
+        assert!(t.clash(0, 0, 2));
+        let (hard, park) = t.conflicts();
+        assert!(hard.is_empty());
+        assert_eq!(park, vec![ActivityConflict { left: 0, right: 2 }]);
+        t.enforce_parks = false;
+        assert!(!t.clash(1, 2, 0));
+    }
+}

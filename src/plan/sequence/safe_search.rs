@@ -1,0 +1,349 @@
+//! Local search over assignments and orders with the safe timeline as its objective.
+//!
+//! The drilling-only search ([`super::search`]) keeps only the drilling of conflicting holes
+//! apart; a boom that waits at a hole, or moves, still occupies space, and the safe timeline
+//! ([`super::safe`]) must keep those apart too. Orders that are good for drilling alone can be
+//! almost serial once stays and moves count (a cut hole whose boom blocks every hole of the
+//! other boom, drilled in the middle of its round). This search starts from the
+//! drilling-only orders and times every candidate with the deadlock-free walk of
+//! [`super::walk`] on the conflict table of its own chains, which the caller's
+//! [`ChainConflicts`] supplies (the plan's clearance model, cached by what each activity is).
+//!
+//! **Objective** ([`SafeCost::better_than`]), lexicographic: orders whose round can be
+//! finished with the parks enforced (no stay or move of one boom near the other boom's park
+//! while it stands there) come first; then the makespan; then the sum of the booms' finishes.
+//! The walk's times are the earliest of the orientation it meets (each step starts as soon
+//! as its own boom and the conflicting activities already ended allow), so its makespan is
+//! that of a real safe schedule; the caller's final timing can only shorten it.
+//!
+//! **Moves**, tried hole by hole with first improvement until a pass finds nothing or the
+//! evaluation budget is spent:
+//! - **relocate**: the hole moves to the start or the end of either boom's order, or next to
+//!   (before or after) one of its nearest holes on either boom;
+//! - **swap**: the hole and one of its nearest holes on the other boom trade places;
+//! - **2-opt**: the run between the hole and one of its nearest holes on the same boom is
+//!   reversed.
+//!
+//! **Screening.** A candidate is first timed on an optimistic table, where the move pairs
+//! whose clearance is not known yet count as clear; only if that beats the incumbent are its
+//! unknown pairs settled (the expensive geometry) and the candidate timed exactly. The walk
+//! is not monotone in the conflicts, so screening may drop a candidate that would have
+//! helped; it never accepts one on optimistic times.
+//!
+//! Nearest is by round-trip move time ([`super::search::near_lists`]). Every candidate keeps
+//! each hole on a boom that reaches it.
+
+use super::events::BoomChain;
+use super::grid::ConflictTable;
+use super::model::{BOOMS, Problem};
+use super::search::near_lists;
+use super::walk::walk_table;
+
+const EPS_S: f64 = 1e-9;
+
+/// The conflict table of the chains of given orders.
+pub trait ChainConflicts {
+    /// What can go wrong while finding conflicts.
+    type Error;
+    /// The table of `chains`, the chains of `orders` (hole indices per boom), with park
+    /// cells marked as such ([`ConflictTable::from_fn`]). When not `exact`, pairs whose
+    /// answer is not known yet may be taken as clear (an optimistic table, for screening).
+    fn table(
+        &mut self,
+        orders: &[Vec<usize>; BOOMS],
+        chains: &[BoomChain; BOOMS],
+        exact: bool,
+    ) -> Result<ConflictTable, Self::Error>;
+}
+
+/// The chains of `orders`: drill times, and moves from park, between holes and back to park.
+pub fn chains_of(p: &Problem, orders: &[Vec<usize>; BOOMS]) -> [BoomChain; BOOMS] {
+    std::array::from_fn(|k| {
+        let order = &orders[k];
+        let m = order.len();
+        BoomChain {
+            drill_s: order.iter().map(|&h| p.drill_s[k][h]).collect(),
+            transit_s: if m == 0 {
+                Vec::new()
+            } else {
+                (0..=m)
+                    .map(|i| match i {
+                        0 => p.park_s[k][order[0]],
+                        i if i == m => p.park_s[k][order[m - 1]],
+                        i => p.move_s(k, Some(order[i - 1]), order[i]),
+                    })
+                    .collect()
+            },
+        }
+    })
+}
+
+/// A candidate's safe cost.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SafeCost {
+    /// Whether the round can be finished with conflicts against the parks kept apart.
+    pub parks_enforced: bool,
+    /// End of the last hole, s (infinite when no safe timing exists).
+    pub makespan_s: f64,
+    /// When each boom ends its last hole, s.
+    pub finish_s: [f64; BOOMS],
+}
+
+impl SafeCost {
+    const NONE: SafeCost = SafeCost {
+        parks_enforced: false,
+        makespan_s: f64::INFINITY,
+        finish_s: [f64::INFINITY; BOOMS],
+    };
+
+    /// The search's objective: parks enforced first, then the makespan, then the sum of
+    /// finishes.
+    pub fn better_than(&self, other: &SafeCost) -> bool {
+        if self.parks_enforced != other.parks_enforced {
+            return self.parks_enforced && self.makespan_s.is_finite();
+        }
+        let sum = |c: &SafeCost| c.finish_s[0] + c.finish_s[1];
+        self.makespan_s < other.makespan_s - EPS_S
+            || (self.makespan_s <= other.makespan_s + EPS_S && sum(self) < sum(other) - EPS_S)
+    }
+}
+
+/// The walk's cost of `chains` under `table`: with the parks enforced if the round can be
+/// finished that way, else without.
+pub fn walk_cost(chains: &[BoomChain; BOOMS], table: &mut ConflictTable) -> SafeCost {
+    for enforce in [true, false] {
+        table.enforce_parks = enforce;
+        if let Some(times) = walk_table(chains, table) {
+            let finish_s: [f64; BOOMS] = std::array::from_fn(|k| {
+                let m = chains[k].holes();
+                if m == 0 {
+                    0.0
+                } else {
+                    times[k][2 * m] + chains[k].drill_s[m - 1]
+                }
+            });
+            return SafeCost {
+                parks_enforced: enforce,
+                makespan_s: finish_s[0].max(finish_s[1]),
+                finish_s,
+            };
+        }
+    }
+    SafeCost::NONE
+}
+
+/// What the search did.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SafeSearchStats {
+    /// Passes over the holes.
+    pub passes: usize,
+    /// Candidates timed.
+    pub evaluations: usize,
+    /// Of those, the ones that passed the screening and were timed exactly.
+    pub exact: usize,
+    /// Moves accepted.
+    pub accepted: usize,
+}
+
+/// How long the search may run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SafeSearchLimits {
+    /// Nearest holes tried per hole and boom.
+    pub neighbours: usize,
+    /// Candidates timed at most (the start included).
+    pub max_evaluations: usize,
+}
+
+/// Improves `orders` in place; returns their cost and what the search did.
+pub fn improve_safe<C: ChainConflicts>(
+    p: &Problem,
+    conflicts: &mut C,
+    orders: &mut [Vec<usize>; BOOMS],
+    limits: SafeSearchLimits,
+) -> Result<(SafeCost, SafeSearchStats), C::Error> {
+    let mut stats = SafeSearchStats::default();
+    let mut eval = |o: &[Vec<usize>; BOOMS], exact: bool| {
+        let chains = chains_of(p, o);
+        let mut table = conflicts.table(o, &chains, exact)?;
+        Ok::<SafeCost, C::Error>(walk_cost(&chains, &mut table))
+    };
+    stats.evaluations += 1;
+    let mut best = eval(orders, true)?;
+    let near = near_lists(p, limits.neighbours);
+    loop {
+        stats.passes += 1;
+        let mut improved = false;
+        for h in 0..p.n {
+            for cand in candidates(p, orders, &near, h) {
+                if stats.evaluations >= limits.max_evaluations {
+                    return Ok((best, stats));
+                }
+                stats.evaluations += 1;
+                // Screen with what is known (unknown pairs clear), then decide exactly.
+                if !eval(&cand, false)?.better_than(&best) {
+                    continue;
+                }
+                stats.exact += 1;
+                let c = eval(&cand, true)?;
+                if c.better_than(&best) {
+                    best = c;
+                    *orders = cand;
+                    stats.accepted += 1;
+                    improved = true;
+                    break;
+                }
+            }
+        }
+        if !improved {
+            return Ok((best, stats));
+        }
+    }
+}
+
+/// Where hole `h` is: (boom, position), if scheduled.
+fn locate(orders: &[Vec<usize>; BOOMS], h: usize) -> Option<(usize, usize)> {
+    (0..BOOMS).find_map(|k| orders[k].iter().position(|&x| x == h).map(|i| (k, i)))
+}
+
+/// The candidates of hole `h`, in a fixed order, without duplicates of the current orders.
+fn candidates(
+    p: &Problem,
+    orders: &[Vec<usize>; BOOMS],
+    near: &[Vec<Vec<usize>>; BOOMS],
+    h: usize,
+) -> Vec<[Vec<usize>; BOOMS]> {
+    let Some((k, i)) = locate(orders, h) else {
+        return Vec::new();
+    };
+    let mut out: Vec<[Vec<usize>; BOOMS]> = Vec::new();
+    let push = |c: [Vec<usize>; BOOMS], out: &mut Vec<[Vec<usize>; BOOMS]>| {
+        if c != *orders && !out.contains(&c) {
+            out.push(c);
+        }
+    };
+    // Relocations.
+    let mut without = orders.clone();
+    without[k].remove(i);
+    for t in 0..BOOMS {
+        if !p.reaches(t, h) {
+            continue;
+        }
+        let len = without[t].len();
+        let mut positions = vec![0, len];
+        for &g in &near[t][h] {
+            if let Some(j) = without[t].iter().position(|&x| x == g) {
+                positions.extend([j, j + 1]);
+            }
+        }
+        for at in positions {
+            let mut c = without.clone();
+            c[t].insert(at, h);
+            push(c, &mut out);
+        }
+    }
+    // Swaps with the other boom.
+    let o = 1 - k;
+    if p.reaches(o, h) {
+        for &g in &near[o][h] {
+            if let Some(j) = orders[o].iter().position(|&x| x == g)
+                && p.reaches(k, g)
+            {
+                let mut c = orders.clone();
+                c[k][i] = g;
+                c[o][j] = h;
+                push(c, &mut out);
+            }
+        }
+    }
+    // 2-opt on the same boom.
+    for &g in &near[k][h] {
+        if let Some(j) = orders[k].iter().position(|&x| x == g) {
+            let (l, r) = (i.min(j), i.max(j));
+            let mut c = orders.clone();
+            c[k][l..=r].reverse();
+            push(c, &mut out);
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::plan::sequence::model::{BoomMoves, Conflict, HoleTimes, Instance};
+
+    /// Stay-against-stay conflicts of instance holes, nothing else.
+    struct StaysOnly(Vec<Conflict>);
+
+    impl ChainConflicts for StaysOnly {
+        type Error = ();
+        fn table(
+            &mut self,
+            orders: &[Vec<usize>; BOOMS],
+            chains: &[BoomChain; BOOMS],
+            _exact: bool,
+        ) -> Result<ConflictTable, ()> {
+            use crate::plan::sequence::events::Activity;
+            Ok(ConflictTable::from_fn(chains, |a, b| {
+                match (chains[0].activity(a), chains[1].activity(b)) {
+                    (Activity::Stay(i), Activity::Stay(j)) => self.0.contains(&Conflict {
+                        left: orders[0][i],
+                        right: orders[1][j],
+                    }),
+                    _ => false,
+                }
+            }))
+        }
+    }
+
+    fn instance(n: usize, conflicts: Vec<Conflict>) -> Instance {
+        Instance {
+            holes: (0..n)
+                .map(|h| HoleTimes {
+                    id: format!("H{h}"),
+                    drill_s: [Some(10.0), Some(10.0)],
+                    reasons: Vec::new(),
+                })
+                .collect(),
+            moves: std::array::from_fn(|_| BoomMoves {
+                park_s: vec![1.0; n],
+                between_s: vec![vec![1.0; n]; n],
+            }),
+            conflicts,
+        }
+    }
+
+    #[test]
+    fn a_hole_that_blocks_the_other_boom_moves_to_the_start() {
+        // Hole 0 on the left conflicts with every other hole on the right, so drilled in the
+        // middle of the left round it blocks the right boom; drilled first it does not.
+        let conflicts: Vec<Conflict> = (1..=6).map(|r| Conflict { left: 0, right: r }).collect();
+        let inst = instance(7, conflicts.clone());
+        let p = Problem::new(&inst).expect("valid");
+        let mut orders = [vec![4, 5, 0, 6], vec![1, 2, 3]];
+        let mut oracle = StaysOnly(conflicts);
+        let chains = chains_of(&p, &orders);
+        let mut t0 = oracle.table(&orders, &chains, true).expect("table");
+        let start = walk_cost(&chains, &mut t0);
+        let (cost, stats) = improve_safe(
+            &p,
+            &mut oracle,
+            &mut orders,
+            SafeSearchLimits {
+                neighbours: 6,
+                max_evaluations: 500,
+            },
+        )
+        .expect("search");
+        assert!(
+            cost.makespan_s < start.makespan_s - 1.0,
+            "{cost:?} {start:?}"
+        );
+        assert!(stats.accepted > 0);
+        // Seven 10 s holes on two booms with 1 s moves: at best 4 holes on one boom.
+        assert!(cost.makespan_s >= 4.0 * 11.0 - 1e-9);
+        let mut all: Vec<usize> = orders.iter().flatten().copied().collect();
+        all.sort_unstable();
+        assert_eq!(all, (0..7).collect::<Vec<_>>());
+    }
+}

@@ -1,0 +1,253 @@
+//! Timeline stage of the plan: choose the orders and time the round so that no activity of
+//! one boom — standing at a hole or at park, or moving between them — overlaps in time an
+//! activity of the other that comes within the boom-to-boom margin
+//! ([`crate::plan::sequence::safe`]).
+//!
+//! Which pairs conflict is [`oracle`]'s: stays against stays exactly (the clearance stage),
+//! parks against stays and parks exactly, moves against stays and parks by certified
+//! sampling after a swept-box proof failed, moves against moves conservatively by boxes.
+//!
+//! **Orders.** The sequencing stage's orders keep only drilling apart. The safe-timeline
+//! search ([`crate::plan::sequence::safe_search`]) improves them with the safe makespan as
+//! the objective (parks enforced first), up to `search.timeline_evaluations` candidates; the
+//! conflicts of every candidate's moves come from the same cache.
+//!
+//! **Parks.** A boom stands at park (its stow joints, or the laser alignment by default)
+//! before its first move and after its last. Conflicts with a park are enforced whenever the
+//! final orders can be finished that way: a boom at park then never has the other boom
+//! within the margin. Otherwise (a park that blocks some hole of the other boom for good)
+//! they are not enforced, counted, and reported as warnings where the times overlap them.
+//! A transit's clearance to rock and carriage cannot be fixed by timing; the motion stage
+//! checks and reports it.
+
+mod oracle;
+
+use super::clearance::ClearanceModel;
+use super::pairs::Posed;
+use super::pipeline::{PlanError, PlanRequest};
+use super::sequence::decode::Decoder;
+use super::sequence::events::{Activity, ActivityConflict, BoomChain};
+use super::sequence::grid::{ConflictTable, Finishable};
+use super::sequence::model::Problem;
+use super::sequence::safe::{SafeInput, SafeOutcome, SafeTimes, TimelineProblem, safe_timing};
+use super::sequence::safe_search::{
+    ChainConflicts, SafeSearchLimits, SafeSearchStats, chains_of, improve_safe, walk_cost,
+};
+use super::sequence::{Instance, Schedule};
+use super::targets::Target;
+use oracle::ActivityClearance;
+
+/// Flip evaluations of the timeline's improvement at most.
+const MAX_FLIPS: usize = 2000;
+
+/// How many conflicts of each kind the orders have.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ConflictCounts {
+    /// Stay against stay.
+    pub stay_stay: usize,
+    /// A park against a stay or a transit.
+    pub park: usize,
+    /// A transit against a stay.
+    pub transit_stay: usize,
+    /// A transit against a transit.
+    pub transit_transit: usize,
+}
+
+impl ConflictCounts {
+    /// All of them.
+    pub fn total(&self) -> usize {
+        self.stay_stay + self.park + self.transit_stay + self.transit_transit
+    }
+}
+
+/// The safe timeline of the chosen orders.
+#[derive(Debug, Clone)]
+pub struct Timeline {
+    /// Hole indices in order, per boom.
+    pub orders: [Vec<usize>; 2],
+    /// The chains that were timed.
+    pub chains: [BoomChain; 2],
+    /// The conflicts between activities.
+    pub conflicts: Vec<ActivityConflict>,
+    /// Counts by kind.
+    pub counts: ConflictCounts,
+    /// Whether the conflicts with a park are enforced.
+    pub parks_enforced: bool,
+    /// Park conflicts that the times do not keep apart (not enforced), as sentences.
+    pub park_warnings: Vec<String>,
+    /// The same orders with no conflicts at all, s.
+    pub without_conflicts_s: f64,
+    /// The same orders keeping only drilling apart (decoded as by the drilling-only
+    /// search), s.
+    pub drilling_apart_s: f64,
+    /// What the safe-timeline search did.
+    pub search: SafeSearchStats,
+    /// The search's walk makespan (before the final timing's flips), s; `None` if off.
+    pub searched_s: Option<f64>,
+    /// Move-against-standing pairs whose clearance was settled (boxes or sampling).
+    pub pairs_checked: usize,
+    /// Times and orientation.
+    pub safe: SafeTimes,
+    /// The flip limit used.
+    pub max_flips: usize,
+}
+
+impl Timeline {
+    /// The timed problem as data, for `--dump-problem`.
+    pub fn problem(&self) -> TimelineProblem {
+        TimelineProblem {
+            chains: self.chains.clone(),
+            conflicts: self.conflicts.clone(),
+            max_flips: self.max_flips,
+        }
+    }
+}
+
+/// Searches the orders, finds their conflicts and times them.
+pub(crate) fn safe_timeline(
+    model: &ClearanceModel,
+    req: &PlanRequest,
+    instance: &Instance,
+    schedule: &Schedule,
+    targets: &[[Target; 2]],
+    posed: &Posed,
+    slack_mm: &[Vec<f64>],
+) -> Result<Result<Timeline, String>, PlanError> {
+    let p = Problem::new(instance).map_err(|e| PlanError::Internal(e.to_string()))?;
+    let mut oracle = ActivityClearance::new(
+        model,
+        req.settings.motion_step_mm,
+        targets,
+        posed,
+        &req.park,
+        slack_mm,
+    )?;
+    let mut orders = schedule.sequence.orders.clone();
+    let limits = SafeSearchLimits {
+        neighbours: req.settings.search.neighbours,
+        max_evaluations: req.settings.search.timeline_evaluations,
+    };
+    let (searched, search) = if limits.max_evaluations == 0 {
+        (None, SafeSearchStats::default())
+    } else {
+        let (c, s) = improve_safe(&p, &mut oracle, &mut orders, limits)?;
+        (Some(c), s)
+    };
+    let chains = chains_of(&p, &orders);
+    let mut table = oracle.table(&orders, &chains, true)?;
+    let acts = [chains[0].activities(), chains[1].activities()];
+    table.enforce_parks = true;
+    let parks_enforced = Finishable::new(&table, [acts[0] - 1, acts[1] - 1]).at([0, 0]);
+    let (hard, park_conflicts) = table.conflicts();
+    let counts = count(&chains, &hard, &park_conflicts);
+    let mut conflicts = hard;
+    if parks_enforced {
+        conflicts.extend(park_conflicts.iter().copied());
+    }
+    let max_flips = req.settings.search.max_nodes.min(MAX_FLIPS);
+    let inp = SafeInput {
+        chains: chains.clone(),
+        conflicts: &conflicts,
+        max_flips,
+    };
+    let free = walk_cost(&chains, &mut ConflictTable::new(acts, &[]));
+    let drilling_apart_s = Decoder::new(p.n).run(&p, &orders).makespan_s;
+    Ok(match safe_timing(&inp) {
+        SafeOutcome::Timed(safe) => Ok(Timeline {
+            park_warnings: if parks_enforced {
+                Vec::new()
+            } else {
+                park_warnings(&chains, &orders, instance, &park_conflicts, &safe)
+            },
+            orders,
+            chains,
+            conflicts,
+            counts,
+            parks_enforced,
+            without_conflicts_s: free.makespan_s,
+            drilling_apart_s,
+            search,
+            searched_s: searched.map(|c| c.makespan_s),
+            pairs_checked: oracle.settled,
+            safe: *safe,
+            max_flips,
+        }),
+        SafeOutcome::Unresolved { conflict, reason } => {
+            let name = |k: usize, j: usize| activity_name(&chains[k], &orders[k], instance, j);
+            let what = conflicts.get(conflict).map_or_else(String::new, |c| {
+                format!(
+                    "left boom {} against right boom {}: ",
+                    name(0, c.left),
+                    name(1, c.right)
+                )
+            });
+            Err(format!("no safe timing: {what}{reason}"))
+        }
+    })
+}
+
+/// Counts `hard` and `parks` by kind.
+fn count(
+    chains: &[BoomChain; 2],
+    hard: &[ActivityConflict],
+    parks: &[ActivityConflict],
+) -> ConflictCounts {
+    let mut c = ConflictCounts {
+        park: parks.len(),
+        ..ConflictCounts::default()
+    };
+    for x in hard {
+        match (chains[0].activity(x.left), chains[1].activity(x.right)) {
+            (Activity::Stay(_), Activity::Stay(_)) => c.stay_stay += 1,
+            (Activity::Transit(_), Activity::Transit(_)) => c.transit_transit += 1,
+            _ => c.transit_stay += 1,
+        }
+    }
+    c
+}
+
+/// The park conflicts that `safe`'s times let overlap.
+fn park_warnings(
+    chains: &[BoomChain; 2],
+    orders: &[Vec<usize>; 2],
+    instance: &Instance,
+    parks: &[ActivityConflict],
+    safe: &SafeTimes,
+) -> Vec<String> {
+    use super::sequence::events::span;
+    parks
+        .iter()
+        .filter(|c| {
+            let (l, r) = (span(&safe.times[0], c.left), span(&safe.times[1], c.right));
+            l.0 < r.1 && r.0 < l.1
+        })
+        .map(|c| {
+            let (l, r) = (span(&safe.times[0], c.left), span(&safe.times[1], c.right));
+            format!(
+                "from {:.1} s to {:.1} s the left boom {} comes within the margin of the right \
+                 boom {}: give the rig file stow joints clear of the other boom's work",
+                l.0.max(r.0),
+                l.1.min(r.1),
+                activity_name(&chains[0], &orders[0], instance, c.left),
+                activity_name(&chains[1], &orders[1], instance, c.right)
+            )
+        })
+        .collect()
+}
+
+/// A readable name for activity `j` of a chain.
+pub(crate) fn activity_name(
+    chain: &BoomChain,
+    order: &[usize],
+    instance: &Instance,
+    j: usize,
+) -> String {
+    let id = |i: usize| instance.holes[order[i]].id.clone();
+    match chain.activity(j) {
+        Activity::Park => "at park".to_string(),
+        Activity::Stay(i) => format!("at {}", id(i)),
+        Activity::Transit(0) => format!("moving park -> {}", id(0)),
+        Activity::Transit(i) if i == order.len() => format!("moving {} -> park", id(i - 1)),
+        Activity::Transit(i) => format!("moving {} -> {}", id(i - 1), id(i)),
+    }
+}

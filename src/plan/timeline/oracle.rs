@@ -1,0 +1,333 @@
+//! Which activities of the two booms conflict, by what they are rather than where they fall
+//! in a chain: standing at a spot (a hole's configuration or the park), or moving from one
+//! spot to another. The timeline search ([`crate::plan::sequence::safe_search`]) asks for the
+//! conflict table of many candidate orders that share most of their moves, so every answer
+//! is computed once and kept.
+//!
+//! - standing against standing: a hole against a hole is the clearance stage's exact
+//!   boom-to-boom conflict; a park against a hole or a park is the exact distance between
+//!   the two configurations, computed up front;
+//! - a move against standing: the move's swept boxes ([`BoomBoxes`], conservative) a margin
+//!   away from the standing configuration's boxes prove clearance; otherwise the certified
+//!   conservative sampling of [`ClearanceModel::motion_vs_boom`] decides;
+//! - a move against a move: their swept boxes apart, else a conflict. Conservative (the two
+//!   moves might not come close at the times they would overlap), and cheap: a move lasts
+//!   seconds, so keeping two moves apart in time costs little.
+//!
+//! New moves of a table are boxed, and their unknown pairs checked, on both cores (rayon);
+//! the results do not depend on the thread count.
+
+use std::collections::HashMap;
+
+use rayon::prelude::*;
+
+use super::super::clearance::{BoomBoxes, ClearanceModel, PosedBoom};
+use super::super::pairs::Posed;
+use super::super::pipeline::PlanError;
+use super::super::sequence::events::{Activity, BoomChain};
+use super::super::sequence::grid::ConflictTable;
+use super::super::sequence::model::BOOMS;
+use super::super::sequence::safe_search::ChainConflicts;
+use super::super::targets::Target;
+use crate::rig::{JointVector, Side};
+
+/// What a chain activity is: standing at spot s (a hole index, or n for the park), or the
+/// move with this id.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Spot {
+    Stand(usize),
+    Move(usize),
+    /// A move not boxed yet (optimistic tables only).
+    Unknown,
+}
+
+/// A move and what is known about it.
+struct Move {
+    from: usize,
+    to: usize,
+    /// M, the bound on any point's travel over the move, mm.
+    travel_mm: f64,
+    boxes: BoomBoxes,
+    /// Against the other boom standing at each spot: unknown, clear, conflict or pending.
+    vs_stand: Vec<u8>,
+}
+
+/// The cached conflicts of one plan.
+pub(crate) struct ActivityClearance<'a> {
+    model: &'a ClearanceModel,
+    step_mm: f64,
+    n: usize,
+    /// Configurations per boom and spot (None where the boom has no target).
+    q: [Vec<Option<JointVector>>; BOOMS],
+    poses: [Vec<Option<PosedBoom>>; BOOMS],
+    boxes: [Vec<Option<BoomBoxes>>; BOOMS],
+    /// Left spot × right spot, standing against standing: the least distance less its
+    /// margin, mm (infinite where a boom has no configuration).
+    stand_slack: Vec<f64>,
+    ids: [HashMap<(usize, usize), usize>; BOOMS],
+    moves: [Vec<Move>; BOOMS],
+    move_move: HashMap<(usize, usize), bool>,
+    /// Move-against-standing pairs settled.
+    pub settled: usize,
+}
+
+/// Boom travel between the samples of a move's swept boxes, mm, at least: the boxes only
+/// prune (they are inflated by half of it), so coarse is cheap and still sound.
+const BOXES_STEP_MM: f64 = 100.0;
+
+const UNKNOWN: u8 = 0;
+const CLEAR: u8 = 1;
+const CLASH: u8 = 2;
+const PENDING: u8 = 3;
+
+impl<'a> ActivityClearance<'a> {
+    /// The spots of every (hole, boom) with a target, the park joints `park`, and the
+    /// stay-against-stay slacks of the clearance stage (`slack_mm[left][right]`, whose
+    /// negative entries are its conflicts).
+    pub(crate) fn new(
+        model: &'a ClearanceModel,
+        step_mm: f64,
+        targets: &[[Target; 2]],
+        posed: &Posed,
+        park: &[JointVector; BOOMS],
+        slack_mm: &[Vec<f64>],
+    ) -> Result<ActivityClearance<'a>, PlanError> {
+        let n = targets.len();
+        let mut q: [Vec<Option<JointVector>>; BOOMS] = [Vec::new(), Vec::new()];
+        let mut poses: [Vec<Option<PosedBoom>>; BOOMS] = [Vec::new(), Vec::new()];
+        for (k, side) in Side::BOTH.into_iter().enumerate() {
+            for h in 0..=n {
+                let qh = if h == n {
+                    Some(park[k])
+                } else {
+                    targets[h][k].as_ref().ok().copied()
+                };
+                let pose = match (&qh, posed.get(h).and_then(|row| row[k].as_ref())) {
+                    (_, Some((p, _))) => Some(p.clone()),
+                    (Some(qh), None) => Some(model.pose(side, qh)?),
+                    (None, None) => None,
+                };
+                q[k].push(qh);
+                poses[k].push(pose);
+            }
+        }
+        let boxes = std::array::from_fn(|k| {
+            poses[k]
+                .iter()
+                .map(|p| p.as_ref().map(BoomBoxes::of))
+                .collect()
+        });
+        let w = n + 1;
+        let mut stand_slack = vec![f64::INFINITY; w * w];
+        for l in 0..w {
+            for r in 0..w {
+                stand_slack[l * w + r] = if l < n && r < n {
+                    slack_mm[l][r]
+                } else if let (Some(a), Some(b)) = (&poses[0][l], &poses[1][r]) {
+                    // A park against every spot of the other boom, exactly.
+                    model.boom_to_boom(a, b).slack_mm()
+                } else {
+                    f64::INFINITY
+                };
+            }
+        }
+        Ok(ActivityClearance {
+            model,
+            step_mm,
+            n,
+            q,
+            poses,
+            boxes,
+            stand_slack,
+            ids: [HashMap::new(), HashMap::new()],
+            moves: [Vec::new(), Vec::new()],
+            move_move: HashMap::new(),
+            settled: 0,
+        })
+    }
+
+    /// The spot of every activity of `chain` (the chain of `order` on boom `k`), boxing new
+    /// moves.
+    fn spots(
+        &mut self,
+        k: usize,
+        order: &[usize],
+        chain: &BoomChain,
+        exact: bool,
+    ) -> Result<Vec<Spot>, PlanError> {
+        let n = self.n;
+        let m = order.len();
+        let spot_of = |i: usize| if i >= m { n } else { order[i] };
+        let mut new: Vec<(usize, usize)> = Vec::new();
+        let mut out = Vec::with_capacity(chain.activities());
+        for j in 0..chain.activities() {
+            out.push(match chain.activity(j) {
+                Activity::Park => Spot::Stand(n),
+                Activity::Stay(i) => Spot::Stand(order[i]),
+                Activity::Transit(i) => {
+                    let from = if i == 0 { n } else { order[i - 1] };
+                    let key = (from, spot_of(i));
+                    let next = self.ids[k].len() + new.len();
+                    let id = match self.ids[k].get(&key) {
+                        Some(&id) => id,
+                        None if !exact => {
+                            out.push(Spot::Unknown);
+                            continue;
+                        }
+                        None => match new.iter().position(|x| *x == key) {
+                            Some(p) => self.ids[k].len() + p,
+                            None => {
+                                new.push(key);
+                                next
+                            }
+                        },
+                    };
+                    Spot::Move(id)
+                }
+            });
+        }
+        let side = Side::BOTH[k];
+        let (model, step, q) = (self.model, self.step_mm, &self.q[k]);
+        let joints = |s: usize| {
+            q[s].ok_or_else(|| PlanError::Internal("scheduled hole without a target".into()))
+        };
+        let boxed: Vec<Result<BoomBoxes, PlanError>> = new
+            .par_iter()
+            .map(|&(f, t)| {
+                let boxes_step = step.max(BOXES_STEP_MM);
+                Ok(model.swept_boxes(side, &joints(f)?, &joints(t)?, boxes_step)?)
+            })
+            .collect();
+        for (key, boxes) in new.into_iter().zip(boxed) {
+            let id = self.moves[k].len();
+            self.ids[k].insert(key, id);
+            let travel_mm = match (self.q[k][key.0], self.q[k][key.1]) {
+                (Some(a), Some(b)) => self.model.travel_mm(side, &a, &b),
+                _ => f64::INFINITY,
+            };
+            self.moves[k].push(Move {
+                from: key.0,
+                to: key.1,
+                travel_mm,
+                boxes: boxes?,
+                vs_stand: vec![UNKNOWN; n + 1],
+            });
+        }
+        Ok(out)
+    }
+
+    /// Settles every unknown move-against-standing pair of the two chains' spots.
+    fn settle(&mut self, spots: &[Vec<Spot>; BOOMS]) -> Result<(), PlanError> {
+        let mut todo: Vec<(usize, usize, usize)> = Vec::new();
+        for k in 0..BOOMS {
+            let o = 1 - k;
+            for sp in &spots[k] {
+                let Spot::Move(id) = *sp else { continue };
+                for other in &spots[o] {
+                    if let Spot::Stand(s) = *other
+                        && self.moves[k][id].vs_stand[s] == UNKNOWN
+                    {
+                        self.moves[k][id].vs_stand[s] = PENDING;
+                        todo.push((k, id, s));
+                    }
+                }
+            }
+        }
+        let this = &*self;
+        let found: Vec<Result<bool, PlanError>> = todo
+            .par_iter()
+            .map(|&(k, id, s)| this.move_clashes(k, id, s))
+            .collect();
+        self.settled += todo.len();
+        for (&(k, id, s), clash) in todo.iter().zip(found) {
+            self.moves[k][id].vs_stand[s] = if clash? { CLASH } else { CLEAR };
+        }
+        Ok(())
+    }
+
+    /// Whether move `id` of boom `k` comes within the margin of the other boom at spot `s`:
+    /// at once when either end clashes (the ends are part of the move) or when the ends'
+    /// slacks exceed the move's travel bound M (the slack changes by at most M over the
+    /// whole move, see [`crate::plan::clearance`]'s motion docs, so it stays ≥ (s_a + s_b −
+    /// M) ÷ 2); else by the boxes, else by sampling.
+    fn move_clashes(&self, k: usize, id: usize, s: usize) -> Result<bool, PlanError> {
+        let o = 1 - k;
+        let mv = &self.moves[k][id];
+        let w = self.n + 1;
+        let end = |x: usize| {
+            if k == 0 {
+                self.stand_slack[x * w + s]
+            } else {
+                self.stand_slack[s * w + x]
+            }
+        };
+        let (sa, sb) = (end(mv.from), end(mv.to));
+        if sa < 0.0 || sb < 0.0 {
+            return Ok(true);
+        }
+        if sa + sb >= mv.travel_mm {
+            return Ok(false);
+        }
+        let (Some(other_boxes), Some(other)) = (&self.boxes[o][s], &self.poses[o][s]) else {
+            return Err(PlanError::Internal("a spot without a configuration".into()));
+        };
+        if self.model.boxes_apart(&mv.boxes, other_boxes) {
+            return Ok(false);
+        }
+        let joints = |s: usize| {
+            self.q[k][s].ok_or_else(|| PlanError::Internal("a move without joints".into()))
+        };
+        let motion = self.model.motion_vs_boom(
+            Side::BOTH[k],
+            &joints(mv.from)?,
+            &joints(mv.to)?,
+            other,
+            self.step_mm,
+        )?;
+        Ok(!motion.is_clear())
+    }
+
+    /// Whether the two activities conflict; with `exact` off, what is not known (a move
+    /// not boxed yet, or a pair not settled) counts as clear.
+    fn clash(&mut self, left: Spot, right: Spot, exact: bool) -> bool {
+        let w = self.n + 1;
+        match (left, right) {
+            (Spot::Stand(l), Spot::Stand(r)) => self.stand_slack[l * w + r] < 0.0,
+            (Spot::Unknown, _) | (_, Spot::Unknown) => false,
+            (Spot::Move(id), Spot::Stand(r)) => self.moves[0][id].vs_stand[r] == CLASH,
+            (Spot::Stand(l), Spot::Move(id)) => self.moves[1][id].vs_stand[l] == CLASH,
+            (Spot::Move(a), Spot::Move(b)) if !exact && !self.move_move.contains_key(&(a, b)) => {
+                false
+            }
+            (Spot::Move(a), Spot::Move(b)) => {
+                let (model, moves) = (self.model, &self.moves);
+                *self
+                    .move_move
+                    .entry((a, b))
+                    .or_insert_with(|| !model.boxes_apart(&moves[0][a].boxes, &moves[1][b].boxes))
+            }
+        }
+    }
+}
+
+impl ChainConflicts for ActivityClearance<'_> {
+    type Error = PlanError;
+
+    fn table(
+        &mut self,
+        orders: &[Vec<usize>; BOOMS],
+        chains: &[BoomChain; BOOMS],
+        exact: bool,
+    ) -> Result<ConflictTable, PlanError> {
+        let spots = [
+            self.spots(0, &orders[0], &chains[0], exact)?,
+            self.spots(1, &orders[1], &chains[1], exact)?,
+        ];
+        if exact {
+            self.settle(&spots)?;
+        }
+        Ok(ConflictTable::from_fn(chains, |a, b| {
+            self.clash(spots[0][a], spots[1][b], exact)
+        }))
+    }
+}
