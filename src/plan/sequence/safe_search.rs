@@ -9,7 +9,8 @@
 //! [`super::walk`] on the conflict table of its own chains, which the caller's
 //! [`ChainConflicts`] supplies (the plan's clearance model, cached by what each activity is).
 //!
-//! **Objective** ([`SafeCost::better_than`]), lexicographic: orders whose round can be
+//! **Objective** ([`SafeCost::better_than`]), lexicographic: fewest moves that come too
+//! close to rock or carriage (timing cannot fix those); then orders whose round can be
 //! finished with the parks enforced (no stay or move of one boom near the other boom's park
 //! while it stands there) come first; then the makespan; then the sum of the booms' finishes.
 //! The walk's times are the earliest of the orientation it meets (each step starts as soon
@@ -54,6 +55,10 @@ pub trait ChainConflicts {
         chains: &[BoomChain; BOOMS],
         exact: bool,
     ) -> Result<ConflictTable, Self::Error>;
+
+    /// How many moves of `orders` come too close to something timing cannot keep apart
+    /// (rock or carriage). Only moves already seen by an exact [`Self::table`] are counted.
+    fn bad_moves(&self, orders: &[Vec<usize>; BOOMS]) -> usize;
 }
 
 /// The chains of `orders`: drill times, and moves from park, between holes and back to park.
@@ -81,6 +86,8 @@ pub fn chains_of(p: &Problem, orders: &[Vec<usize>; BOOMS]) -> [BoomChain; BOOMS
 /// A candidate's safe cost.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SafeCost {
+    /// Moves that come too close to rock or carriage.
+    pub bad_moves: usize,
     /// Whether the round can be finished with conflicts against the parks kept apart.
     pub parks_enforced: bool,
     /// End of the last hole, s (infinite when no safe timing exists).
@@ -91,14 +98,21 @@ pub struct SafeCost {
 
 impl SafeCost {
     const NONE: SafeCost = SafeCost {
+        bad_moves: usize::MAX,
         parks_enforced: false,
         makespan_s: f64::INFINITY,
         finish_s: [f64::INFINITY; BOOMS],
     };
 
-    /// The search's objective: parks enforced first, then the makespan, then the sum of
-    /// finishes.
+    /// The search's objective: fewest bad moves first, then parks enforced, then the
+    /// makespan, then the sum of finishes.
     pub fn better_than(&self, other: &SafeCost) -> bool {
+        if !self.makespan_s.is_finite() {
+            return false;
+        }
+        if self.bad_moves != other.bad_moves {
+            return self.bad_moves < other.bad_moves;
+        }
         if self.parks_enforced != other.parks_enforced {
             return self.parks_enforced && self.makespan_s.is_finite();
         }
@@ -123,6 +137,7 @@ pub fn walk_cost(chains: &[BoomChain; BOOMS], table: &mut ConflictTable) -> Safe
                 }
             });
             return SafeCost {
+                bad_moves: 0,
                 parks_enforced: enforce,
                 makespan_s: finish_s[0].max(finish_s[1]),
                 finish_s,
@@ -165,7 +180,9 @@ pub fn improve_safe<C: ChainConflicts>(
     let mut eval = |o: &[Vec<usize>; BOOMS], exact: bool| {
         let chains = chains_of(p, o);
         let mut table = conflicts.table(o, &chains, exact)?;
-        Ok::<SafeCost, C::Error>(walk_cost(&chains, &mut table))
+        let mut cost = walk_cost(&chains, &mut table);
+        cost.bad_moves = conflicts.bad_moves(o);
+        Ok::<SafeCost, C::Error>(cost)
     };
     stats.evaluations += 1;
     let mut best = eval(orders, true)?;
@@ -293,6 +310,10 @@ mod tests {
                     _ => false,
                 }
             }))
+        }
+
+        fn bad_moves(&self, _orders: &[Vec<usize>; BOOMS]) -> usize {
+            0
         }
     }
 

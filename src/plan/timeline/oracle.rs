@@ -14,8 +14,10 @@
 //!   moves might not come close at the times they would overlap), and cheap: a move lasts
 //!   seconds, so keeping two moves apart in time costs little.
 //!
-//! New moves of a table are boxed, and their unknown pairs checked, on both cores (rayon);
-//! the results do not depend on the thread count.
+//! Each new move is also checked once against rock and carriage ([`ClearanceModel::motion`]),
+//! which timing cannot fix, so that the search can avoid such moves. New moves of a table are
+//! boxed and checked, and their unknown pairs settled, on both cores (rayon); the results do
+//! not depend on the thread count.
 
 use std::collections::HashMap;
 
@@ -47,6 +49,8 @@ struct Move {
     to: usize,
     /// M, the bound on any point's travel over the move, mm.
     travel_mm: f64,
+    /// Whether the move keeps its margins to rock and carriage.
+    rock_clear: bool,
     boxes: BoomBoxes,
     /// Against the other boom standing at each spot: unknown, clear, conflict or pending.
     vs_stand: Vec<u8>,
@@ -191,14 +195,17 @@ impl<'a> ActivityClearance<'a> {
         let joints = |s: usize| {
             q[s].ok_or_else(|| PlanError::Internal("scheduled hole without a target".into()))
         };
-        let boxed: Vec<Result<BoomBoxes, PlanError>> = new
+        let boxed: Vec<Result<(BoomBoxes, bool), PlanError>> = new
             .par_iter()
             .map(|&(f, t)| {
-                let boxes_step = step.max(BOXES_STEP_MM);
-                Ok(model.swept_boxes(side, &joints(f)?, &joints(t)?, boxes_step)?)
+                let (a, b) = (joints(f)?, joints(t)?);
+                let boxes = model.swept_boxes(side, &a, &b, step.max(BOXES_STEP_MM))?;
+                let rock_clear = model.motion(side, &a, &b, None, step)?.is_clear();
+                Ok((boxes, rock_clear))
             })
             .collect();
-        for (key, boxes) in new.into_iter().zip(boxed) {
+        for (key, found) in new.into_iter().zip(boxed) {
+            let (boxes, rock_clear) = found?;
             let id = self.moves[k].len();
             self.ids[k].insert(key, id);
             let travel_mm = match (self.q[k][key.0], self.q[k][key.1]) {
@@ -209,7 +216,8 @@ impl<'a> ActivityClearance<'a> {
                 from: key.0,
                 to: key.1,
                 travel_mm,
-                boxes: boxes?,
+                rock_clear,
+                boxes,
                 vs_stand: vec![UNKNOWN; n + 1],
             });
         }
@@ -329,5 +337,24 @@ impl ChainConflicts for ActivityClearance<'_> {
         Ok(ConflictTable::from_fn(chains, |a, b| {
             self.clash(spots[0][a], spots[1][b], exact)
         }))
+    }
+
+    fn bad_moves(&self, orders: &[Vec<usize>; BOOMS]) -> usize {
+        let n = self.n;
+        (0..BOOMS)
+            .map(|k| {
+                let o = &orders[k];
+                let m = o.len();
+                (0..if m == 0 { 0 } else { m + 1 })
+                    .filter(|&i| {
+                        let from = if i == 0 { n } else { o[i - 1] };
+                        let to = if i == m { n } else { o[i] };
+                        self.ids[k]
+                            .get(&(from, to))
+                            .is_some_and(|&id| !self.moves[k][id].rock_clear)
+                    })
+                    .count()
+            })
+            .sum()
     }
 }
