@@ -196,3 +196,24 @@ fn single_boom_without_its_readings() {
     let line = fails_with_2(&["locate", "--method", "single-right", "--left", PAPER_LEFT]);
     assert!(line.contains("needs the right boom's readings"), "{line}");
 }
+
+#[test]
+fn a_reader_that_stops_early_is_not_a_crash() {
+    // `jumbo plan | head -1`: the report outlives its reader. The read end is closed
+    // before jumbo has planned, so its first line already meets a broken pipe. The plan
+    // file is written before the report, so it is complete, and jumbo ends quietly.
+    let dir = tempfile::tempdir().unwrap();
+    let plan = dir.path().join("plan.ron");
+    let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("jumbo"))
+        .args(["plan", "-o", plan.to_str().unwrap()])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{:?}: {stderr}", out.status);
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert!(std::fs::read_to_string(&plan).unwrap().contains("schema"));
+}

@@ -9,6 +9,7 @@ use jumbo::plan::file::PlanFile;
 
 use super::error::CliError;
 use super::inputs::{load_rig, read_text};
+use super::out::outln;
 
 /// Arguments of `jumbo check`.
 #[derive(Debug, Clone, Args)]
@@ -29,7 +30,7 @@ pub fn run(a: &CheckArgs) -> Result<(), CliError> {
         jumbo::ron_text::parse(&text, &name).map_err(|e| CliError::ron(&e, &text))?;
     let failures = check(&plan, &rig, &CheckTolerances::default());
     if failures.is_empty() {
-        println!(
+        outln!(
             "{name}: plan OK: {} holes on rig {}, makespan {:.1} s",
             plan.holes.len(),
             rig.id,

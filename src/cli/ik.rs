@@ -15,6 +15,7 @@ use serde_json::json;
 use super::args;
 use super::error::CliError;
 use super::inputs::{load_rig, read_text};
+use super::out::outln;
 
 /// Which boom.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -151,7 +152,7 @@ pub fn run(a: &IkArgs) -> Result<(), CliError> {
             .iter()
             .map(|r| json!({"joints": r.joints, "reason": r.reason}))
             .collect();
-        println!(
+        outln!(
             "{}",
             json!({"solved": solved, "total": rows.len(), "seconds": seconds, "results": results})
         );
@@ -162,13 +163,13 @@ pub fn run(a: &IkArgs) -> Result<(), CliError> {
         .iter()
         .map(|j| format!("{} [{}]", j.name, j.user_unit()))
         .collect();
-    println!(
+    outln!(
         "jumbo ik: {} boom of rig {}, {} targets from {name}",
         side,
         rig.id,
         rows.len()
     );
-    println!(
+    outln!(
         "{:>5}  {:>10} {:>10} {:>10}  {}",
         "#",
         "x mm",
@@ -184,16 +185,16 @@ pub fn run(a: &IkArgs) -> Result<(), CliError> {
         match (&r.joints, &r.reason) {
             (Some(q), _) => {
                 let cols: Vec<String> = q.iter().map(|v| format!("{v:>10.3}")).collect();
-                println!("{:>5}  {pos}  {}", k + 1, cols.join("  "));
+                outln!("{:>5}  {pos}  {}", k + 1, cols.join("  "));
             }
-            (None, reason) => println!(
+            (None, reason) => outln!(
                 "{:>5}  {pos}  unreachable: {}",
                 k + 1,
                 reason.as_deref().unwrap_or("")
             ),
         }
     }
-    println!(
+    outln!(
         "solved {solved} of {} in {:.3} ms",
         rows.len(),
         seconds * 1e3

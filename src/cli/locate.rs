@@ -7,6 +7,7 @@ use jumbo::rig::Side;
 use super::args;
 use super::error::CliError;
 use super::inputs::{SourceArgs, load};
+use super::out::{out, outln};
 use super::report;
 
 /// Positioning methods.
@@ -98,7 +99,7 @@ pub fn run(a: &LocateArgs) -> Result<(), CliError> {
     let method = method_of(a);
     let loc = locate(&inputs, &method).map_err(CliError::input)?;
     if a.json {
-        println!("{}", report::location_json(&loc));
+        outln!("{}", report::location_json(&loc));
     } else {
         // For a single-boom answer, show what it costs at the other laser if the dual
         // method is right: the paper's Fig. 12 for this parking.
@@ -106,7 +107,7 @@ pub fn run(a: &LocateArgs) -> Result<(), CliError> {
             Method::Single(..) => locate(&inputs, &Method::Dual(RootRule::Agreement)).ok(),
             _ => None,
         };
-        print!(
+        out!(
             "{}",
             report::location_text(&loc, &inputs, reference.as_ref())
         );

@@ -11,6 +11,7 @@ mod error;
 mod ik;
 mod inputs;
 mod locate;
+mod out;
 mod pattern;
 mod pattern_file;
 mod plan;

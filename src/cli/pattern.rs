@@ -10,6 +10,7 @@ use jumbo::site::Profile;
 use super::args;
 use super::error::CliError;
 use super::inputs::load_rig;
+use super::out::outln;
 use super::pattern_file::{LimitArgs, load};
 use super::write::write_atomic;
 
@@ -189,7 +190,7 @@ fn generate(a: &GenerateArgs) -> Result<(), CliError> {
     for w in checked.warnings() {
         eprintln!("jumbo: warning: {w}");
     }
-    println!(
+    outln!(
         "wrote {}: {}",
         a.output.display(),
         counts(&file.holes.iter().map(|h| h.kind).collect::<Vec<_>>())
@@ -211,12 +212,12 @@ pub fn counts(kinds: &[HoleKind]) -> String {
 fn check(a: &CheckArgs) -> Result<(), CliError> {
     let loaded = load(&a.pattern, &a.limits.limits())?;
     for line in loaded.finding_lines() {
-        println!("{line}");
+        outln!("{line}");
     }
     let errors = loaded.checked.errors().count();
     let warnings = loaded.checked.warnings().count();
     let kinds: Vec<HoleKind> = loaded.parsed.file.holes.iter().map(|h| h.kind).collect();
-    println!(
+    outln!(
         "{}: {}, {errors} error(s), {warnings} warning(s)",
         loaded.name,
         counts(&kinds)

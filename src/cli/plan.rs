@@ -14,6 +14,7 @@ use serde_json::json;
 
 use super::error::CliError;
 use super::inputs::{SourceArgs, load};
+use super::out::outln;
 use super::pattern_file::{LimitArgs, load as load_pattern, load_text};
 use super::pose::{PoseMethod, inputs, locate_pose};
 use super::write::write_atomic;
@@ -122,7 +123,7 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
         )?;
     }
     if a.json {
-        println!("{}", plan_json(&planned.file));
+        outln!("{}", plan_json(&planned.file));
     } else {
         print_report(&planned, a);
     }
@@ -169,11 +170,13 @@ pub fn plan_json(p: &PlanFile) -> serde_json::Value {
 fn print_report(planned: &Planned, a: &PlanArgs) {
     let p = &planned.file;
     let s = &p.summary;
-    println!(
+    outln!(
         "jumbo plan: {} on rig {} (carriage by {})",
-        p.pattern, p.rig_id, p.method
+        p.pattern,
+        p.rig_id,
+        p.method
     );
-    println!(
+    outln!(
         "  {} holes planned, {} unreachable; makespan {:.1} s, lower bound {:.1} s (gap {:.1} %)",
         p.holes.len(),
         s.unreachable.len(),
@@ -182,21 +185,29 @@ fn print_report(planned: &Planned, a: &PlanArgs) {
         100.0 * s.gap
     );
     let tl = &planned.timeline;
-    println!(
+    outln!(
         "  the same orders without the conflicts would take {:.1} s; keeping only drilling apart {:.1} s; keeping every stay and move apart (this plan) {:.1} s",
-        tl.without_conflicts_s, s.drilling_apart_s, s.makespan_s
+        tl.without_conflicts_s,
+        s.drilling_apart_s,
+        s.makespan_s
     );
-    println!(
-        "  orders: the drilling-only search's ({:.1} s drilling apart) improved for the safe timeline over {} candidates ({} timed exactly, {} accepted, {} passes; {} move/standing pairs settled)",
+    outln!(
+        "  orders: the drilling-only search's ({:.1} s drilling apart) improved for the safe timeline over {} candidates ({} timed exactly, {} accepted, {} passes, {:.1} M grid cells{}; {} move/standing pairs settled)",
         planned.schedule.makespan_s,
         tl.search.evaluations,
         tl.search.exact,
         tl.search.accepted,
         tl.search.passes,
+        tl.search.cells as f64 / 1e6,
+        if tl.search.stopped_by_limit {
+            ", stopped by its limit"
+        } else {
+            ""
+        },
         tl.pairs_checked
     );
     let c = &s.conflicts;
-    println!(
+    outln!(
         "  conflicts kept apart: {} stay/stay, {} move/stay, {} move/move ({} binding); {} with a park, {}",
         c.stay_stay,
         c.transit_stay,
@@ -209,7 +220,7 @@ fn print_report(planned: &Planned, a: &PlanArgs) {
             "reported, not enforced"
         }
     );
-    println!(
+    outln!(
         "  utilisation: left {:.0} %, right {:.0} %; {} conflicting activity pairs; min clearance {:.0} mm",
         100.0 * s.utilisation[0],
         100.0 * s.utilisation[1],
@@ -223,12 +234,13 @@ fn print_report(planned: &Planned, a: &PlanArgs) {
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &c| {
             (l.min(c), h.max(c))
         });
-    println!(
+    outln!(
         "  depth: compensation {lo:.1} to {hi:.1} mm; next face flat to {:.2} mm (max |miss|), {} holes at a length limit",
-        d.flatness.max_abs_miss_mm, d.flatness.limited_holes
+        d.flatness.max_abs_miss_mm,
+        d.flatness.limited_holes
     );
     let t = &planned.times;
-    println!(
+    outln!(
         "  stages: depth {:.1} ms, IK {:.1} ms, clearance {:.1} ms, sequencing {:.1} ms, timeline {:.1} ms, motion checks {:.1} ms",
         t.depth_s * 1e3,
         t.ik_s * 1e3,
@@ -238,14 +250,22 @@ fn print_report(planned: &Planned, a: &PlanArgs) {
         t.motion_s * 1e3
     );
     for u in &s.unreachable {
-        println!("  unreachable {}: {}", u.id, u.reason);
+        outln!("  unreachable {}: {}", u.id, u.reason);
     }
     for w in &s.motion_warnings {
-        println!("  motion warning: {w}");
+        outln!("  motion warning: {w}");
     }
-    println!(
+    outln!(
         "  {:>5} {:>8} {:>5} {:>4} {:>9} {:>9} {:>9} {:>9} {:>10}",
-        "hole", "kind", "boom", "no.", "start s", "end s", "length", "comp mm", "clear mm"
+        "hole",
+        "kind",
+        "boom",
+        "no.",
+        "start s",
+        "end s",
+        "length",
+        "comp mm",
+        "clear mm"
     );
     for h in &p.holes {
         let comp = d
@@ -253,7 +273,7 @@ fn print_report(planned: &Planned, a: &PlanArgs) {
             .iter()
             .find(|x| x.id == h.id)
             .map_or(f64::NAN, |x| x.compensation_mm);
-        println!(
+        outln!(
             "  {:>5} {:>8} {:>5} {:>4} {:>9.1} {:>9.1} {:>9.1} {:>9.1} {:>10.0}",
             h.id,
             h.kind.name(),
@@ -267,6 +287,6 @@ fn print_report(planned: &Planned, a: &PlanArgs) {
         );
     }
     if let Some(o) = &a.output {
-        println!("  plan written to {} (checked)", o.display());
+        outln!("  plan written to {} (checked)", o.display());
     }
 }

@@ -12,6 +12,7 @@ use jumbo::rig::Side;
 use super::args;
 use super::error::CliError;
 use super::inputs::{SourceArgs, load};
+use super::out::outln;
 use super::pose::{PoseMethod, locate_pose};
 use super::write::write_atomic;
 
@@ -71,7 +72,7 @@ pub fn run(a: &ReachArgs) -> Result<(), CliError> {
     };
     let map = reach_map(&loaded.rig, &site.profile, &pose, &face, a.direction, &opts);
     let h = loc.h.unwrap_or(f64::NAN);
-    println!(
+    outln!(
         "jumbo reach: rig {}, carriage by {} (E = {:.1} mm, H = {:.1} mm, {:.0} mm from the face), holes {}",
         loaded.rig.id,
         loc.method,
@@ -80,31 +81,31 @@ pub fn run(a: &ReachArgs) -> Result<(), CliError> {
         -pose.translation.vector.z,
         a.direction.label()
     );
-    println!(
+    outln!(
         "  grid {} mm, {} points inside the profile",
         a.step,
         map.cells.len()
     );
     for side in Side::BOTH {
-        println!(
+        outln!(
             "  {side:5} boom reaches {:5.1} % of the face",
             100.0 * map.fraction(side)
         );
     }
-    println!(
+    outln!(
         "  neither reaches  {:5.1} %",
         100.0 * map.unreached_fraction()
     );
     match map.lowest_reached(site.profile.width() / 4.0) {
-        Some(y) => println!(
+        Some(y) => outln!(
             "  lowest point reached in the middle half of the face: {:.0} mm above the floor",
             y - map.step_mm / 2.0
         ),
-        None => println!("  nothing reached in the middle half of the face"),
+        None => outln!("  nothing reached in the middle half of the face"),
     }
     let floor_band: Vec<_> = map.cells.iter().filter(|c| c.at_mm.y < 400.0).collect();
     let floor_reached = floor_band.iter().filter(|c| c.left || c.right).count();
-    println!(
+    outln!(
         "  floor band (below 400 mm): {floor_reached} of {} points reached",
         floor_band.len()
     );
@@ -123,7 +124,7 @@ pub fn run(a: &ReachArgs) -> Result<(), CliError> {
         );
         let scene = reach_scene(&map, &site.profile, &title, &subtitle);
         write_atomic(path, &to_svg(&scene, &SvgOptions::default()))?;
-        println!("  map written to {}", path.display());
+        outln!("  map written to {}", path.display());
     }
     Ok(())
 }

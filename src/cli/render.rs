@@ -6,6 +6,7 @@ use clap::Args;
 use jumbo::render::{SvgOptions, face_scene, to_svg};
 
 use super::error::CliError;
+use super::out::outln;
 use super::pattern_file::{LimitArgs, load};
 use super::write::write_atomic;
 
@@ -30,7 +31,7 @@ pub fn run(a: &RenderArgs) -> Result<(), CliError> {
     }
     let svg = to_svg(&face_scene(pattern), &SvgOptions::default());
     write_atomic(&a.output, &svg)?;
-    println!(
+    outln!(
         "wrote {}: {} holes",
         a.output.display(),
         pattern.holes.len()

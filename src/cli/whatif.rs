@@ -13,6 +13,7 @@ use jumbo::whatif::{
 
 use super::error::CliError;
 use super::inputs::load;
+use super::out::outln;
 use super::pattern_file::{load as load_pattern, load_text};
 use super::whatif_args::WhatifArgs;
 use super::whatif_report::{
@@ -105,7 +106,7 @@ pub fn run(a: &WhatifArgs) -> Result<(), CliError> {
     }
     let aimable = outcomes.iter().filter(|o| o.methods.is_ok()).count();
     if a.json {
-        println!(
+        outln!(
             "{}",
             summary_json(&summary, outcomes.len(), aimable, nominal_s, a)
         );

@@ -7,6 +7,7 @@ use jumbo::render::plot::{LinePlot, PALETTE, Series, plot_svg};
 use jumbo::whatif::{MethodSummary, ScenarioOutcome, Spread, ThetaPoint, WhatifMethod};
 use serde_json::json;
 
+use super::out::outln;
 use super::whatif_args::WhatifArgs;
 
 const HEADER: &str = "scenario,method,muck_mm,muck_left_minus_right_mm,muck_front_minus_back_mm,park_distance_mm,yaw_deg,e_true_mm,left_ahead_mm,roll_deg,pitch_deg,status,h_true_mm,e_est_mm,h_est_mm,e_error_mm,h_error_mm,pose_error_mm,pose_error_deg,collar_pos_mean_mm,collar_pos_p95_mm,collar_pos_max_mm,collar_other_mean_mm,collar_other_p95_mm,collar_other_max_mm,bottom_pos_mean_mm,bottom_pos_p95_mm,bottom_pos_max_mm,bottom_other_mean_mm,bottom_other_p95_mm,bottom_other_max_mm,drilled,unreachable,clearance_violations,makespan_s,makespan_change_s,makespan_change_pct,conflicts,boom_violations";
@@ -120,11 +121,14 @@ pub fn print_table(
     nominal_s: f64,
     a: &WhatifArgs,
 ) {
-    println!(
+    outln!(
         "jumbo whatif: {scenarios} scenarios ({aimable} in reach of both lasers), {holes} holes, seed {}; noise: encoders {} deg, feed {} mm, tilt {} deg",
-        a.seed, a.noise_encoder_deg, a.noise_feed_mm, a.noise_tilt_deg
+        a.seed,
+        a.noise_encoder_deg,
+        a.noise_feed_mm,
+        a.noise_tilt_deg
     );
-    println!(
+    outln!(
         "  {:<18} {:>6} {:>14} {:>14} {:>16} {:>16} {:>14} {:>8} {:>7} {:>7} {:>9} {:>7} {:>6} {:>5}",
         "method",
         "ok",
@@ -143,7 +147,7 @@ pub fn print_table(
     );
     let pair = |a: f64, b: f64| format!("{:.1}/{:.1}", a, b);
     for s in summary {
-        println!(
+        outln!(
             "  {:<18} {:>6} {:>14} {:>14} {:>16} {:>16} {:>14} {:>8} {:>7.1} {:>7.1} {:>9.1} {:>7} {:>6.1} {:>5.2}",
             s.method.name(),
             s.located,
@@ -161,7 +165,7 @@ pub fn print_table(
             s.boom_violations_mean
         );
     }
-    println!(
+    outln!(
         "  errors in mm; \"pos\" is the positioning boom's half of the face (left half for dual/fused); excess = other-side mean collar error over the positioning side's (the paper: 94 %); unreach = holes per scenario the plan from the estimate gives no boom (out of reach, or too close to rock or carriage there); too near = drilled holes per scenario whose configuration, where the rig really stands, is closer to rock or carriage than the margins; makespan = mean of the scenario plans (the nominal plan's sequence re-timed), s; dT = its mean change from the nominal plan's {nominal_s:.1} s; confl = boom-to-boom conflicts per scenario plan; b2b = pairs drilled at the same time closer than the boom-to-boom margin"
     );
 }

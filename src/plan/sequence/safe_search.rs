@@ -17,8 +17,9 @@
 //! as its own boom and the conflicting activities already ended allow), so its makespan is
 //! that of a real safe schedule; the caller's final timing can only shorten it.
 //!
-//! **Moves**, tried hole by hole with first improvement until a pass finds nothing or the
-//! evaluation budget is spent:
+//! **Moves**, tried hole by hole with first improvement until a pass finds nothing or a
+//! budget (candidates, or progress-grid cells, which grow with the square of the round) is
+//! spent:
 //! - **relocate**: the hole moves to the start or the end of either boom's order, or next to
 //!   (before or after) one of its nearest holes on either boom;
 //! - **swap**: the hole and one of its nearest holes on the other boom trade places;
@@ -158,6 +159,10 @@ pub struct SafeSearchStats {
     pub exact: usize,
     /// Moves accepted.
     pub accepted: usize,
+    /// Progress-grid cells timed.
+    pub cells: u64,
+    /// Whether a limit stopped the search before a pass found nothing to improve.
+    pub stopped_by_limit: bool,
 }
 
 /// How long the search may run.
@@ -167,6 +172,9 @@ pub struct SafeSearchLimits {
     pub neighbours: usize,
     /// Candidates timed at most (the start included).
     pub max_evaluations: usize,
+    /// Progress-grid cells timed at most, summed over the candidates (a candidate of chains
+    /// with a and b activities costs a × b): what bounds the search on large rounds.
+    pub max_cells: u64,
 }
 
 /// Improves `orders` in place; returns their cost and what the search did.
@@ -177,6 +185,17 @@ pub fn improve_safe<C: ChainConflicts>(
     limits: SafeSearchLimits,
 ) -> Result<(SafeCost, SafeSearchStats), C::Error> {
     let mut stats = SafeSearchStats::default();
+    let cells = |o: &[Vec<usize>; BOOMS]| -> u64 {
+        o.iter()
+            .map(|x| {
+                if x.is_empty() {
+                    1
+                } else {
+                    2 * x.len() as u64 + 3
+                }
+            })
+            .product()
+    };
     let mut eval = |o: &[Vec<usize>; BOOMS], exact: bool| {
         let chains = chains_of(p, o);
         let mut table = conflicts.table(o, &chains, exact)?;
@@ -185,6 +204,7 @@ pub fn improve_safe<C: ChainConflicts>(
         Ok::<SafeCost, C::Error>(cost)
     };
     stats.evaluations += 1;
+    stats.cells += cells(orders);
     let mut best = eval(orders, true)?;
     let near = near_lists(p, limits.neighbours);
     loop {
@@ -192,15 +212,18 @@ pub fn improve_safe<C: ChainConflicts>(
         let mut improved = false;
         for h in 0..p.n {
             for cand in candidates(p, orders, &near, h) {
-                if stats.evaluations >= limits.max_evaluations {
+                if stats.evaluations >= limits.max_evaluations || stats.cells >= limits.max_cells {
+                    stats.stopped_by_limit = true;
                     return Ok((best, stats));
                 }
                 stats.evaluations += 1;
+                stats.cells += cells(&cand);
                 // Screen with what is known (unknown pairs clear), then decide exactly.
                 if !eval(&cand, false)?.better_than(&best) {
                     continue;
                 }
                 stats.exact += 1;
+                stats.cells += cells(&cand);
                 let c = eval(&cand, true)?;
                 if c.better_than(&best) {
                     best = c;
@@ -353,6 +376,7 @@ mod tests {
             SafeSearchLimits {
                 neighbours: 6,
                 max_evaluations: 500,
+                max_cells: u64::MAX,
             },
         )
         .expect("search");

@@ -126,6 +126,7 @@ pub(crate) fn safe_timeline(
     let limits = SafeSearchLimits {
         neighbours: req.settings.search.neighbours,
         max_evaluations: req.settings.search.timeline_evaluations,
+        max_cells: req.settings.search.timeline_cells,
     };
     let (searched, search) = if limits.max_evaluations == 0 {
         (None, SafeSearchStats::default())
