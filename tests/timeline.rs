@@ -1,9 +1,11 @@
 //! The safe timeline on random instances: with no conflicts against the parks, the
 //! deadlock-free walk always finds a timing, every conflicting pair of activities is apart
-//! in it, every transit lasts exactly its move and every stay at least its drilling.
+//! in it, every transit lasts exactly its move and every stay at least its drilling, and
+//! Clarabel's timing LP on the same orientation gives the same event times.
 
 use jumbo::plan::sequence::events::{Activity, ActivityConflict, BoomChain, span};
 use jumbo::plan::sequence::safe::{SafeOutcome, TimelineProblem};
+use jumbo::plan::sequence::safe_lp::check_safe_timing;
 use proptest::prelude::*;
 
 fn chain(drill: Vec<f64>, transit: Vec<f64>) -> BoomChain {
@@ -67,6 +69,11 @@ proptest! {
                 }
             }
         }
+        // Clarabel's timing LP on the same orientation finds the same times.
+        let lp = check_safe_timing(&p.chains, &p.conflicts, &t.left_first, &t.times).unwrap();
+        prop_assert!(lp.solved, "{}", lp.status);
+        prop_assert!(lp.max_time_diff_s < 1e-6, "{}", lp.max_time_diff_s);
+        prop_assert!((lp.makespan_s - t.makespan_s).abs() < 1e-6);
         // No boom can end before its own drilling and moves into its holes are done.
         for ch in &p.chains {
             let m = ch.holes();

@@ -206,6 +206,14 @@ fn print_report(planned: &Planned, a: &PlanArgs) {
         },
         tl.pairs_checked
     );
+    if let Some(lp) = &tl.lp {
+        outln!(
+            "  timing LP (Clarabel, {}): makespan {:.1} s, every event time within {:.1e} s of the longest paths",
+            lp.status,
+            lp.makespan_s,
+            lp.max_time_diff_s
+        );
+    }
     let c = &s.conflicts;
     outln!(
         "  conflicts kept apart: {} stay/stay, {} move/stay, {} move/move ({} binding); {} with a park, {}",

@@ -7,8 +7,9 @@
 //! slowest joint needs. Between consecutive breakpoints of either boom, both booms are still
 //! or move linearly, so the interval is sampled so that no point of a moving boom travels
 //! more than `step_mm` between samples (the [`MotionBound`]), and the booms' clearance is
-//! checked at every sample. Times where either boom stands at park are skipped: the planner
-//! reports those overlaps as warnings rather than enforcing them.
+//! checked at every sample. Times where either boom stands at park are skipped unless the
+//! plan says its parks are enforced: otherwise the planner reports those overlaps as
+//! warnings.
 
 use super::check::CheckTolerances;
 use super::clearance::{ClearanceModel, MotionBound};
@@ -168,7 +169,7 @@ pub(crate) fn check_timeline(
         let (Some(gl), Some(gr)) = (find(0, mid), find(1, mid)) else {
             continue;
         };
-        if gl.at_park || gr.at_park {
+        if !plan.summary.parks_enforced && (gl.at_park || gr.at_park) {
             continue;
         }
         let travel = [gl, gr]

@@ -125,6 +125,10 @@ pub struct PlanSummary {
     /// Moves that come closer to rock or carriage than a margin (reported: timing cannot
     /// fix them).
     pub motion_warnings: Vec<String>,
+    /// Whether the times keep the booms apart while one stands at park too (else the
+    /// overlaps are in `motion_warnings`). Absent in older plans: false.
+    #[serde(default)]
+    pub parks_enforced: bool,
 }
 
 /// Activity pairs of the two booms that the timeline keeps apart in time, by kind.

@@ -473,6 +473,7 @@ fn plan_file(parts: &FileParts, motion_warnings: Vec<String>) -> PlanFile {
             flatness_mm: depth.flatness.max_abs_miss_mm,
             unreachable,
             motion_warnings,
+            parks_enforced: timeline.parks_enforced,
         },
     }
 }

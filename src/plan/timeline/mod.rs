@@ -30,6 +30,7 @@ use super::sequence::events::{Activity, ActivityConflict, BoomChain};
 use super::sequence::grid::{ConflictTable, Finishable};
 use super::sequence::model::Problem;
 use super::sequence::safe::{SafeInput, SafeOutcome, SafeTimes, TimelineProblem, safe_timing};
+use super::sequence::safe_lp::{SafeLpCheck, check_safe_timing};
 use super::sequence::safe_search::{
     ChainConflicts, SafeSearchLimits, SafeSearchStats, chains_of, improve_safe, walk_cost,
 };
@@ -86,6 +87,8 @@ pub struct Timeline {
     pub searched_s: Option<f64>,
     /// Move-against-standing pairs whose clearance was settled (boxes or sampling).
     pub pairs_checked: usize,
+    /// Clarabel's timing LP on the final orientation (`None` when `search.lp_check` is off).
+    pub lp: Option<SafeLpCheck>,
     /// Times and orientation.
     pub safe: SafeTimes,
     /// The flip limit used.
@@ -155,6 +158,13 @@ pub(crate) fn safe_timeline(
     let drilling_apart_s = Decoder::new(p.n).run(&p, &orders).makespan_s;
     Ok(match safe_timing(&inp) {
         SafeOutcome::Timed(safe) => Ok(Timeline {
+            lp: if req.settings.search.lp_check {
+                let lp = check_safe_timing(&chains, &conflicts, &safe.left_first, &safe.times)
+                    .map_err(|e| PlanError::Internal(e.to_string()))?;
+                Some(lp)
+            } else {
+                None
+            },
             park_warnings: if parks_enforced {
                 Vec::new()
             } else {
