@@ -27,8 +27,8 @@ pub struct PlanningSettings {
     /// Effort of the assignment and sequencing search.
     pub search: SearchSettings,
     /// Joints each boom (left, right) is stowed at before its first hole and after its
-    /// last, θ1..θ5 in degrees and d6 in mm. `None`: the reference joints with the base
-    /// swung outward and the feed retracted ([`super::pipeline::stow_joints`]).
+    /// last, θ1..θ5 in degrees and d6 in mm. `None`: each boom's laser-alignment joints
+    /// ([`super::pipeline::stow_joints`]).
     pub stow_deg: Option<[[f64; 6]; 2]>,
 }
 

@@ -46,7 +46,11 @@ pub fn clique_bound(p: &Problem) -> CliqueBound {
     let reach = |h: usize| (0..BOOMS).any(|k| p.reaches(k, h));
     let weight = |h: usize| p.drill_s[0][h].min(p.drill_s[1][h]);
     let first = (0..n)
-        .flat_map(|h| (0..BOOMS).filter(move |&k| p.reaches(k, h)).map(move |k| (k, h)))
+        .flat_map(|h| {
+            (0..BOOMS)
+                .filter(move |&k| p.reaches(k, h))
+                .map(move |k| (k, h))
+        })
         .map(|(k, h)| p.park_s[k][h])
         .fold(f64::INFINITY, f64::min);
     let mut conflict = vec![false; n * n];
