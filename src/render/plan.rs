@@ -1,6 +1,7 @@
 //! The plan drawing: the face with every planned hole coloured by boom and labelled with its
 //! sequence number, unreachable holes marked, and a Gantt chart of both booms below the face
-//! (time running left to right on the page).
+//! (time running left to right on the page): drilling as filled bars, waiting at a hole after
+//! drilling (the boom still stands there) as outlined bars of the same colour.
 
 use nalgebra::Vector2;
 
@@ -143,6 +144,23 @@ fn gantt(plan: &PlanFile) -> Vec<Mark> {
                 closed: true,
                 style: filled(boom_colour(side)),
             });
+            if h.depart_s > h.end_s + 0.5 {
+                let c = x_of(h.depart_s);
+                marks.push(Mark::Line {
+                    points_mm: vec![
+                        Vector2::new(b, y0),
+                        Vector2::new(c, y0),
+                        Vector2::new(c, y1),
+                        Vector2::new(b, y1),
+                    ],
+                    closed: true,
+                    style: Style {
+                        stroke: boom_colour(side),
+                        fill: None,
+                        stroke_px: 0.8,
+                    },
+                });
+            }
         }
     }
     let y_axis = top - 2.0 * (row_h + 100.0);
