@@ -298,8 +298,10 @@ fn check_rejects_two_conflicting_holes_overlapped_in_time() {
         })
         .expect("a conflicting pair drilled on the two booms");
     let (start, end) = (plan.holes[a].start_s, plan.holes[a].end_s);
+    let drill_b = plan.holes[b].end_s - plan.holes[b].start_s;
     plan.holes[b].start_s = start;
-    plan.holes[b].end_s = start + (plan.holes[b].end_s - plan.holes[b].start_s).min(end - start);
+    plan.holes[b].end_s = start + drill_b.min(end - start);
+    plan.holes[b].depart_s = plan.holes[b].depart_s.max(plan.holes[b].end_s);
     let a_id = plan.holes[a].id.clone();
     let b_id = plan.holes[b].id.clone();
     let err = check_fails_with(&dir, &plan, "drilled at the same time as");

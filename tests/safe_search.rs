@@ -88,7 +88,9 @@ impl ChainConflicts for RandomClearance {
             self.spots(&orders[0], &chains[0]),
             self.spots(&orders[1], &chains[1]),
         );
-        Ok(ConflictTable::from_fn(chains, |a, b| self.clash(l[a], r[b])))
+        Ok(ConflictTable::from_fn(chains, |a, b| {
+            self.clash(l[a], r[b])
+        }))
     }
 
     fn bad_moves(&self, _orders: &[Vec<usize>; 2]) -> usize {
@@ -97,51 +99,53 @@ impl ChainConflicts for RandomClearance {
 }
 
 fn round() -> impl Strategy<Value = (Instance, [Vec<usize>; 2], RandomClearance)> {
-    (2usize..9, any::<u64>(), 0u64..120, any::<bool>()).prop_flat_map(|(n, seed, density, parks)| {
-        (
-            prop::collection::vec((10.0f64..100.0, 0u8..4), n),
-            prop::collection::vec(1.0f64..10.0, 2 * n * n + 2 * n),
-        )
-            .prop_map(move |(holes, moves)| {
-                // Reach: 0 both, 1 left only, 2 right only, 3 both.
-                let holes: Vec<HoleTimes> = holes
-                    .iter()
-                    .enumerate()
-                    .map(|(h, &(d, reach))| HoleTimes {
-                        id: format!("H{h}"),
-                        drill_s: [(reach != 2).then_some(d), (reach != 1).then_some(d)],
-                        reasons: Vec::new(),
-                    })
-                    .collect();
-                let moves = std::array::from_fn(|k| {
-                    let base = k * (n * n + n);
-                    BoomMoves {
-                        park_s: moves[base..base + n].to_vec(),
-                        between_s: (0..n)
-                            .map(|i| moves[base + n + i * n..base + n + (i + 1) * n].to_vec())
-                            .collect(),
+    (2usize..9, any::<u64>(), 0u64..120, any::<bool>()).prop_flat_map(
+        |(n, seed, density, parks)| {
+            (
+                prop::collection::vec((10.0f64..100.0, 0u8..4), n),
+                prop::collection::vec(1.0f64..10.0, 2 * n * n + 2 * n),
+            )
+                .prop_map(move |(holes, moves)| {
+                    // Reach: 0 both, 1 left only, 2 right only, 3 both.
+                    let holes: Vec<HoleTimes> = holes
+                        .iter()
+                        .enumerate()
+                        .map(|(h, &(d, reach))| HoleTimes {
+                            id: format!("H{h}"),
+                            drill_s: [(reach != 2).then_some(d), (reach != 1).then_some(d)],
+                            reasons: Vec::new(),
+                        })
+                        .collect();
+                    let moves = std::array::from_fn(|k| {
+                        let base = k * (n * n + n);
+                        BoomMoves {
+                            park_s: moves[base..base + n].to_vec(),
+                            between_s: (0..n)
+                                .map(|i| moves[base + n + i * n..base + n + (i + 1) * n].to_vec())
+                                .collect(),
+                        }
+                    });
+                    // Start: each hole on the first boom that reaches it, in index order.
+                    let mut orders = [Vec::new(), Vec::new()];
+                    for (h, hole) in holes.iter().enumerate() {
+                        let k = usize::from(hole.drill_s[0].is_none());
+                        orders[k].push(h);
                     }
-                });
-                // Start: each hole on the first boom that reaches it, in index order.
-                let mut orders = [Vec::new(), Vec::new()];
-                for (h, hole) in holes.iter().enumerate() {
-                    let k = usize::from(hole.drill_s[0].is_none());
-                    orders[k].push(h);
-                }
-                let inst = Instance {
-                    holes,
-                    moves,
-                    conflicts: Vec::new(),
-                };
-                let oracle = RandomClearance {
-                    n,
-                    seed,
-                    density,
-                    parks,
-                };
-                (inst, orders, oracle)
-            })
-    })
+                    let inst = Instance {
+                        holes,
+                        moves,
+                        conflicts: Vec::new(),
+                    };
+                    let oracle = RandomClearance {
+                        n,
+                        seed,
+                        density,
+                        parks,
+                    };
+                    (inst, orders, oracle)
+                })
+        },
+    )
 }
 
 proptest! {
@@ -156,7 +160,7 @@ proptest! {
         let mut t0 = c.table(&start, &chains0, true).unwrap();
         let before = walk_cost(&chains0, &mut t0);
         let mut orders = start.clone();
-        let limits = SafeSearchLimits { neighbours: 4, max_evaluations: 400, max_cells: u64::MAX };
+        let limits = SafeSearchLimits { neighbours: 4, segment_max: 3, max_evaluations: 400, max_cells: u64::MAX };
         let (after, _) = improve_safe(&p, &mut c, &mut orders, limits).unwrap();
         // The same holes, each once, on a boom that reaches it.
         let mut all: Vec<usize> = orders.iter().flatten().copied().collect();

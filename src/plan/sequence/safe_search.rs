@@ -20,8 +20,9 @@
 //! **Moves**, tried hole by hole with first improvement until a pass finds nothing or a
 //! budget (candidates, or progress-grid cells, which grow with the square of the round) is
 //! spent:
-//! - **relocate**: the hole moves to the start or the end of either boom's order, or next to
-//!   (before or after) one of its nearest holes on either boom;
+//! - **relocate**: the run of 1 to `segment_max` holes starting at the hole moves, as it is
+//!   or reversed, to the start or the end of either boom's order, or next to (before or
+//!   after) one of the first hole's nearest holes on either boom;
 //! - **swap**: the hole and one of its nearest holes on the other boom trade places;
 //! - **2-opt**: the run between the hole and one of its nearest holes on the same boom is
 //!   reversed.
@@ -170,6 +171,8 @@ pub struct SafeSearchStats {
 pub struct SafeSearchLimits {
     /// Nearest holes tried per hole and boom.
     pub neighbours: usize,
+    /// Longest run of holes relocated at once.
+    pub segment_max: usize,
     /// Candidates timed at most (the start included).
     pub max_evaluations: usize,
     /// Progress-grid cells timed at most, summed over the candidates (a candidate of chains
@@ -211,7 +214,7 @@ pub fn improve_safe<C: ChainConflicts>(
         stats.passes += 1;
         let mut improved = false;
         for h in 0..p.n {
-            for cand in candidates(p, orders, &near, h) {
+            for cand in candidates(p, orders, &near, h, limits.segment_max) {
                 if stats.evaluations >= limits.max_evaluations || stats.cells >= limits.max_cells {
                     stats.stopped_by_limit = true;
                     return Ok((best, stats));
@@ -251,6 +254,7 @@ fn candidates(
     orders: &[Vec<usize>; BOOMS],
     near: &[Vec<Vec<usize>>; BOOMS],
     h: usize,
+    segment_max: usize,
 ) -> Vec<[Vec<usize>; BOOMS]> {
     let Some((k, i)) = locate(orders, h) else {
         return Vec::new();
@@ -261,24 +265,38 @@ fn candidates(
             out.push(c);
         }
     };
-    // Relocations.
-    let mut without = orders.clone();
-    without[k].remove(i);
-    for t in 0..BOOMS {
-        if !p.reaches(t, h) {
-            continue;
+    // Relocations of the run of 1 to `segment_max` holes that starts at h.
+    for len in 1..=segment_max.max(1) {
+        if i + len > orders[k].len() {
+            break;
         }
-        let len = without[t].len();
-        let mut positions = vec![0, len];
-        for &g in &near[t][h] {
-            if let Some(j) = without[t].iter().position(|&x| x == g) {
-                positions.extend([j, j + 1]);
+        let run: Vec<usize> = orders[k][i..i + len].to_vec();
+        let mut without = orders.clone();
+        without[k].drain(i..i + len);
+        for t in 0..BOOMS {
+            if !run.iter().all(|&x| p.reaches(t, x)) {
+                continue;
             }
-        }
-        for at in positions {
-            let mut c = without.clone();
-            c[t].insert(at, h);
-            push(c, &mut out);
+            let mut positions = vec![0, without[t].len()];
+            for &g in &near[t][h] {
+                if let Some(j) = without[t].iter().position(|&x| x == g) {
+                    positions.extend([j, j + 1]);
+                }
+            }
+            for at in positions {
+                for reversed in [false, true] {
+                    if reversed && len == 1 {
+                        continue;
+                    }
+                    let mut c = without.clone();
+                    let mut r = run.clone();
+                    if reversed {
+                        r.reverse();
+                    }
+                    c[t].splice(at..at, r);
+                    push(c, &mut out);
+                }
+            }
         }
     }
     // Swaps with the other boom.
@@ -375,6 +393,7 @@ mod tests {
             &mut orders,
             SafeSearchLimits {
                 neighbours: 6,
+                segment_max: 3,
                 max_evaluations: 500,
                 max_cells: u64::MAX,
             },

@@ -128,6 +128,7 @@ pub(crate) fn safe_timeline(
     let mut orders = schedule.sequence.orders.clone();
     let limits = SafeSearchLimits {
         neighbours: req.settings.search.neighbours,
+        segment_max: req.settings.search.segment_max,
         max_evaluations: req.settings.search.timeline_evaluations,
         max_cells: req.settings.search.timeline_cells,
     };

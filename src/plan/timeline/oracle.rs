@@ -54,6 +54,8 @@ struct Move {
     boxes: BoomBoxes,
     /// Against the other boom standing at each spot: unknown, clear, conflict or pending.
     vs_stand: Vec<u8>,
+    /// Left moves only: against each right move by id (grown on demand), as `vs_stand`.
+    vs_move: Vec<u8>,
 }
 
 /// The cached conflicts of one plan.
@@ -70,7 +72,6 @@ pub(crate) struct ActivityClearance<'a> {
     stand_slack: Vec<f64>,
     ids: [HashMap<(usize, usize), usize>; BOOMS],
     moves: [Vec<Move>; BOOMS],
-    move_move: HashMap<(usize, usize), bool>,
     /// Move-against-standing pairs settled.
     pub settled: usize,
 }
@@ -145,7 +146,6 @@ impl<'a> ActivityClearance<'a> {
             stand_slack,
             ids: [HashMap::new(), HashMap::new()],
             moves: [Vec::new(), Vec::new()],
-            move_move: HashMap::new(),
             settled: 0,
         })
     }
@@ -219,6 +219,7 @@ impl<'a> ActivityClearance<'a> {
                 rock_clear,
                 boxes,
                 vs_stand: vec![UNKNOWN; n + 1],
+                vs_move: Vec::new(),
             });
         }
         Ok(out)
@@ -304,15 +305,23 @@ impl<'a> ActivityClearance<'a> {
             (Spot::Unknown, _) | (_, Spot::Unknown) => false,
             (Spot::Move(id), Spot::Stand(r)) => self.moves[0][id].vs_stand[r] == CLASH,
             (Spot::Stand(l), Spot::Move(id)) => self.moves[1][id].vs_stand[l] == CLASH,
-            (Spot::Move(a), Spot::Move(b)) if !exact && !self.move_move.contains_key(&(a, b)) => {
-                false
-            }
             (Spot::Move(a), Spot::Move(b)) => {
-                let (model, moves) = (self.model, &self.moves);
-                *self
-                    .move_move
-                    .entry((a, b))
-                    .or_insert_with(|| !model.boxes_apart(&moves[0][a].boxes, &moves[1][b].boxes))
+                let known = self.moves[0][a].vs_move.get(b).copied().unwrap_or(UNKNOWN);
+                if known != UNKNOWN {
+                    return known == CLASH;
+                }
+                if !exact {
+                    return false;
+                }
+                let clash = !self
+                    .model
+                    .boxes_apart(&self.moves[0][a].boxes, &self.moves[1][b].boxes);
+                let row = &mut self.moves[0][a].vs_move;
+                if row.len() <= b {
+                    row.resize(b + 1, UNKNOWN);
+                }
+                row[b] = if clash { CLASH } else { CLEAR };
+                clash
             }
         }
     }
