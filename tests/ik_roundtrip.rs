@@ -62,6 +62,133 @@ proptest! {
     }
 }
 
+/// Solves the FK target of `q` on `boom` from a cold start and checks it as the round trip does.
+fn assert_round_trip(boom: &Boom, q: &JointVector) {
+    let task = fk_target(boom, q);
+    let out = solve(boom, &task, None, &IkOptions::default());
+    assert!(out.solved, "failed on {q:?}: {:?}", out.error);
+    if let Err(e) = check_reaches(boom, &task, &out.joints) {
+        panic!("{q:?}: {e}");
+    }
+}
+
+#[test]
+fn target_with_theta2_on_its_limit_and_theta4_near_its_limit_is_reached() {
+    // The case proptest found (tests/ik_roundtrip.proptest-regressions): θ2 exactly on its
+    // 35° lower limit, θ4 at 170.6° (limit 180°). The seeds' descents pinned joints on
+    // limits they should have left and ended 2.2 mm / 0.0067 rad away.
+    let rig = paper_rig();
+    let q = [
+        -0.5518054344139163,
+        0.6108652381980153,
+        1.291258264797842,
+        2.9773867335013895,
+        1.1372550203864056,
+        2623.5589444670572,
+    ];
+    assert_round_trip(&rig.right, &q);
+}
+
+#[test]
+fn stress_run_targets_near_the_limits_are_reached() {
+    // Every cold-start failure of 200,000 random joint vectors per boom (two seeds) before the
+    // active-set step and the escape, and those of the active-set step alone.
+    let rig = paper_rig();
+    let cases: [(&Boom, JointVector); 8] = [
+        (
+            &rig.left,
+            [
+                -0.16033737467624506,
+                0.69744510971503,
+                1.4578940300524545,
+                2.6801032510649114,
+                0.9259871241037426,
+                2036.292542544336,
+            ],
+        ),
+        (
+            &rig.right,
+            [
+                0.061987151075461266,
+                1.7599051670840975,
+                4.505435663992182,
+                3.1411644031755253,
+                2.2200542307781808,
+                2552.5737070654723,
+            ],
+        ),
+        (
+            &rig.left,
+            [
+                -0.19811970055623157,
+                0.6729853177673352,
+                1.5659306349009268,
+                2.6289977702458955,
+                0.893277062674894,
+                1966.3203184127974,
+            ],
+        ),
+        (
+            &rig.right,
+            [
+                0.23621191335254732,
+                0.9785567782767733,
+                4.753042587892374,
+                3.1185811134153054,
+                1.3019568426932615,
+                1748.1229318096848,
+            ],
+        ),
+        (
+            &rig.right,
+            [
+                -0.8066801288723652,
+                0.6126260740723227,
+                5.557111140382672,
+                1.3101684467263481,
+                2.219673700522729,
+                2244.4921605963573,
+            ],
+        ),
+        (
+            &rig.left,
+            [
+                -0.23493176620831116,
+                0.6575283778713832,
+                1.4686705946209144,
+                3.0690441752798514,
+                1.1923535194047483,
+                1804.2468556845135,
+            ],
+        ),
+        (
+            &rig.left,
+            [
+                0.6387417660347845,
+                0.6117329384314276,
+                5.371394176964172,
+                3.13504151729241,
+                0.8653954779552152,
+                2704.7831339771324,
+            ],
+        ),
+        (
+            &rig.right,
+            [
+                -0.4327362500669813,
+                0.6132816127720562,
+                1.6534429186355373,
+                2.9703220589522843,
+                1.296160930722579,
+                1740.7954234018187,
+            ],
+        ),
+    ];
+    for (boom, q) in &cases {
+        assert_round_trip(boom, q);
+    }
+}
+
 #[test]
 fn hand_solvable_reference_position_returns_the_reference() {
     // At the reference position the bit is at (4653, 0, 476) with the feed along X_0 (worked

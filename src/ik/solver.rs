@@ -14,7 +14,8 @@
 //!
 //! **Seeds.** The warm start (if any), the preferred configuration, the middle of the ranges,
 //! then a fixed Halton set over the joint box. The first seed that reaches the task wins, so
-//! the answer is deterministic.
+//! the answer is deterministic. If none does, a bounded escape restarts from the best few end
+//! points (joints on a limit moved inward; a crawl resumed), see `Solver::escape`.
 
 use nalgebra::SVector;
 
@@ -104,26 +105,35 @@ pub fn solve_within(
         opts,
         iterations: 0,
     };
-    let mut best: Option<(JointVector, TaskError)> = None;
+    let mut ends: Vec<(JointVector, TaskError)> = Vec::new();
     let mut tried = 0;
+    let mut reached = None;
     for seed in seeds.into_iter().chain(halton).flatten() {
         tried += 1;
         let (q, err) = solver.reach(&seed);
         if meets(&err, opts) {
-            let (q, err) = solver.refine(q, err, &pref);
-            return IkOutcome {
-                joints: q,
-                error: err,
-                solved: true,
-                iterations: solver.iterations,
-                seeds_tried: tried,
-            };
+            reached = Some((q, err));
+            break;
         }
-        if best.as_ref().is_none_or(|(_, b)| score(&err) < score(b)) {
-            best = Some((q, err));
-        }
+        ends.push((q, err));
     }
-    let (q, err) = best.unwrap_or_else(|| (pref, task.error(&boom.chain(&pref))));
+    if reached.is_none() {
+        reached = solver.escape(&mut ends);
+    }
+    if let Some((q, err)) = reached {
+        let (q, err) = solver.refine(q, err, &pref);
+        return IkOutcome {
+            joints: q,
+            error: err,
+            solved: true,
+            iterations: solver.iterations,
+            seeds_tried: tried,
+        };
+    }
+    let (q, err) = ends
+        .first()
+        .copied()
+        .unwrap_or_else(|| (pref, task.error(&boom.chain(&pref))));
     IkOutcome {
         joints: q,
         error: err,
@@ -265,7 +275,91 @@ impl Solver<'_> {
             (q0, err0)
         }
     }
+
+    /// The second chance for a target no seed reached. `ends` are where the seeds' descents
+    /// stopped short of the task; on return they are sorted best first. A descent stops
+    /// short in two ways, and from each of the best [`MAX_ESCAPES`] distinct end points the
+    /// escape answers the way that one stopped:
+    ///
+    /// - **On a limit.** Joints rest on their limits and the residual's gradient pushes them
+    ///   outward: a constrained local minimum (a KKT point of the box-constrained least
+    ///   squares with a nonzero residual), while the task is reachable on another branch of
+    ///   the self-motion that no seed's basin leads to. Restart with the joints on a limit
+    ///   moved inward by each of [`BOUNCE`] of their range: one joint at a time, then all of
+    ///   them together.
+    /// - **Inside the ranges.** Levenberg-Marquardt crawled along a near-singular valley and
+    ///   the stall rule or the iteration budget ended it. Resume from the end point with the
+    ///   damping reset.
+    ///
+    /// At most [`MAX_RESTARTS`] restarts in all, so that an unreachable target stays cheap.
+    /// The first restart that reaches the task wins.
+    fn escape(
+        &mut self,
+        ends: &mut [(JointVector, TaskError)],
+    ) -> Option<(JointVector, TaskError)> {
+        ends.sort_by(|a, b| score(&a.1).total_cmp(&score(&b.1)));
+        let span = self.bounds.spans();
+        let mut from: Vec<JointVector> = Vec::new();
+        for (q, _) in ends.iter() {
+            let seen = from
+                .iter()
+                .any(|p| (0..JOINTS).all(|i| ((p[i] - q[i]) / span[i]).abs() < SAME_END));
+            if !seen {
+                from.push(*q);
+                if from.len() == MAX_ESCAPES {
+                    break;
+                }
+            }
+        }
+        let mut restarts = Vec::new();
+        for end in &from {
+            // +1 for a joint on its lower limit, −1 on its upper, 0 inside.
+            let inward: JointVector = std::array::from_fn(|i| {
+                if !self.bounds.at_bound(end, i) {
+                    0.0
+                } else if end[i] - self.bounds.lo[i] < self.bounds.hi[i] - end[i] {
+                    1.0
+                } else {
+                    -1.0
+                }
+            });
+            let active: Vec<usize> = (0..JOINTS).filter(|&i| inward[i] != 0.0).collect();
+            if active.is_empty() {
+                restarts.push(*end);
+                continue;
+            }
+            let mut moves: Vec<Vec<usize>> = active.iter().map(|&i| vec![i]).collect();
+            if active.len() > 1 {
+                moves.push(active);
+            }
+            for fraction in BOUNCE {
+                for joints in &moves {
+                    let mut seed = *end;
+                    for &i in joints {
+                        seed[i] += inward[i] * fraction * span[i];
+                    }
+                    restarts.push(self.bounds.clamp(&seed));
+                }
+            }
+        }
+        for seed in restarts.iter().take(MAX_RESTARTS) {
+            let (q, err) = self.reach(seed);
+            if meets(&err, self.opts) {
+                return Some((q, err));
+            }
+        }
+        None
+    }
 }
 
 /// Largest refinement step, as a fraction of each joint's range.
 const MAX_REFINE_STEP: f64 = 0.2;
+/// How many distinct failed end points the escape restarts from.
+const MAX_ESCAPES: usize = 3;
+/// Most restarts the escape makes in all.
+const MAX_RESTARTS: usize = 12;
+/// End points closer than this in every joint (fraction of its range) count as one.
+const SAME_END: f64 = 1e-3;
+/// How far the escape moves a joint off its limit, as fractions of its range, in the order
+/// tried.
+const BOUNCE: [f64; 2] = [0.1, 0.3];

@@ -3,8 +3,10 @@
 //! The step solves `min ‖J Δ + r‖² + μ‖Δ‖²` (Levenberg-Marquardt, dual form
 //! `Δ = Jᵀ (J Jᵀ + μ I)⁻¹ (−r)`), plus, when a pull is given, its projection onto the null
 //! space of J, which moves toward the preferred configuration without disturbing the task
-//! to first order. Joints whose step would leave their bounds are pinned at the bound and the
-//! step is re-solved over the others: the limits are part of the step, not a clamp after it.
+//! to first order. The limits are part of the step, not a clamp after it: a joint whose move
+//! would leave its bounds is pinned at the bound and the step is re-solved over the others,
+//! and a pinned joint whose multiplier says the model improves inward is released again
+//! (an active-set method, see [`constrained_step`]).
 
 use nalgebra::{SMatrix, SVector};
 
@@ -28,6 +30,15 @@ pub struct Box<'a> {
 }
 
 /// The step Δ in internal units (already multiplied by the spans).
+///
+/// A primal active-set method on the box (Nocedal & Wright, Algorithm 16.3): from Δ = 0,
+/// which is feasible, solve over the free joints with the pinned ones held; if that move
+/// leaves the box, go as far as the first bound it meets and pin that joint there; once a
+/// move stays inside, release the pinned joint whose multiplier has the wrong sign (the
+/// model decreases if it moves inward) and go on, else stop. Without the release, a joint
+/// pinned because the unconstrained step pointed outward stays pinned even when the
+/// reduced problem wants it inward, and the iteration can stop short of a reachable task
+/// with that joint on its limit.
 pub fn constrained_step(
     jac_scaled: &Jacobian,
     r: &SVector<f64, ROWS>,
@@ -35,33 +46,62 @@ pub fn constrained_step(
     pull: Option<&JointVector>,
     b: &Box,
 ) -> JointVector {
+    // The box in scaled variables around the current point: lo ≤ 0 ≤ hi.
+    let lo: JointVector = std::array::from_fn(|i| ((b.lo[i] - b.q[i]) / b.span[i]).min(0.0));
+    let hi: JointVector = std::array::from_fn(|i| ((b.hi[i] - b.q[i]) / b.span[i]).max(0.0));
     let mut free = [true; JOINTS];
-    let mut pinned = [0.0; JOINTS];
-    let mut step = [0.0; JOINTS];
-    for _ in 0..=JOINTS {
-        step = masked_step(jac_scaled, r, mu, pull, &free, &pinned);
-        let mut pinned_any = false;
-        for i in 0..JOINTS {
-            if !free[i] {
-                continue;
-            }
-            let new = b.q[i] + step[i] * b.span[i];
-            if new < b.lo[i] || new > b.hi[i] {
-                free[i] = false;
-                let bound = if new < b.lo[i] { b.lo[i] } else { b.hi[i] };
-                pinned[i] = (bound - b.q[i]) / b.span[i];
-                pinned_any = true;
+    let mut delta = [0.0; JOINTS];
+    for _ in 0..ACTIVE_SET_ITERATIONS {
+        let target = masked_step(jac_scaled, r, mu, pull, &free, &delta);
+        let mut alpha = 1.0;
+        let mut blocking = None;
+        for i in (0..JOINTS).filter(|&i| free[i]) {
+            let p = target[i] - delta[i];
+            let room = if p < 0.0 {
+                lo[i] - delta[i]
+            } else {
+                hi[i] - delta[i]
+            };
+            if p != 0.0 && room / p < alpha {
+                alpha = (room / p).max(0.0);
+                blocking = Some(i);
             }
         }
-        if !pinned_any {
-            break;
+        for i in (0..JOINTS).filter(|&i| free[i]) {
+            delta[i] += alpha * (target[i] - delta[i]);
+        }
+        if let Some(i) = blocking {
+            free[i] = false;
+            delta[i] = if target[i] < delta[i] { lo[i] } else { hi[i] };
+            continue;
+        }
+        // Multipliers of the pinned joints: the model's gradient at Δ.
+        let d = SVector::<f64, JOINTS>::from_column_slice(&delta);
+        let g = jac_scaled.transpose() * (jac_scaled * d + r) + mu * d;
+        let tol = RELEASE_TOLERANCE * (1.0 + g.amax());
+        let wrong = (0..JOINTS)
+            .filter(|&i| !free[i])
+            .map(|i| {
+                let inward = if delta[i] <= lo[i] { -g[i] } else { g[i] };
+                (i, inward)
+            })
+            .filter(|&(_, v)| v > tol)
+            .max_by(|a, c| a.1.total_cmp(&c.1));
+        match wrong {
+            Some((i, _)) => free[i] = true,
+            None => break,
         }
     }
     std::array::from_fn(|i| {
-        let v = b.q[i] + step[i] * b.span[i];
+        let v = b.q[i] + delta[i] * b.span[i];
         v.clamp(b.lo[i], b.hi[i]) - b.q[i]
     })
 }
+
+/// Most solves in one step (each pins or releases one joint; a few cycles are enough).
+const ACTIVE_SET_ITERATIONS: usize = 4 * JOINTS;
+/// A multiplier counts as wrong-signed past this fraction of the largest gradient entry.
+const RELEASE_TOLERANCE: f64 = 1e-9;
 
 fn masked_step(
     jac: &Jacobian,
