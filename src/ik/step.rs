@@ -75,6 +75,9 @@ pub fn constrained_step(
             delta[i] = if target[i] < delta[i] { lo[i] } else { hi[i] };
             continue;
         }
+        if free.iter().all(|&f| f) {
+            break;
+        }
         // Multipliers of the pinned joints: the model's gradient at Δ.
         let d = SVector::<f64, JOINTS>::from_column_slice(&delta);
         let g = jac_scaled.transpose() * (jac_scaled * d + r) + mu * d;
