@@ -189,8 +189,9 @@ fn dumped_problems_replay_to_the_same_answer() {
 
 #[test]
 fn check_rejects_a_boom_that_waits_where_the_other_boom_then_works() {
-    // Drilling intervals stay apart; only the wait after drilling is stretched over a
-    // conflicting hole of the other boom, so only the timeline replay can see it.
+    // Hole a's drilling stays apart from everything; only the wait after drilling is
+    // stretched over a conflicting hole of the other boom, so only the timeline replay can
+    // see it.
     let dir = tempfile::tempdir().unwrap();
     let (path, _) = default_plan(&dir);
     let plan = read_plan(&path);
@@ -206,34 +207,57 @@ fn check_rejects_a_boom_that_waits_where_the_other_boom_then_works() {
             .any(|c| c.left == index(l) && c.right == index(r))
     };
     use jumbo::rig::Side;
+    // A hole a of one boom and a hole b of the other that conflict, b drilled after a.
     let mut found = None;
-    for (k, side) in Side::BOTH.into_iter().enumerate() {
-        let last = plan
-            .holes
-            .iter()
-            .enumerate()
-            .filter(|(_, h)| h.boom == side)
-            .max_by_key(|(_, h)| h.order);
-        let Some((a, ha)) = last else { continue };
+    for (a, ha) in plan.holes.iter().enumerate() {
         for (b, hb) in plan.holes.iter().enumerate() {
-            let pair = if k == 0 {
+            let pair = if ha.boom == Side::Left {
                 conflicting(&ha.id, &hb.id)
             } else {
                 conflicting(&hb.id, &ha.id)
             };
-            if hb.boom != side && hb.start_s >= ha.end_s && pair {
-                found = Some((k, a, b));
+            if found.is_none() && hb.boom != ha.boom && hb.start_s >= ha.end_s && pair {
+                found = Some((a, b));
             }
         }
     }
-    let (k, a, b) = found.expect("a boom's last hole conflicting with a later hole of the other");
+    let (a, b) = found.expect("a hole conflicting with a later hole of the other boom");
+    // Boom k waits at a until just after b starts; the rest of its round shifts by as much,
+    // so its own moves and drilling stay consistent.
     let mut bad = plan.clone();
+    let side = plan.holes[a].boom;
+    let k = usize::from(side == Side::Right);
     let stretch = bad.holes[b].start_s + 1.0 - bad.holes[a].depart_s;
+    let order_a = plan.holes[a].order;
+    for h in bad
+        .holes
+        .iter_mut()
+        .filter(|h| h.boom == side && h.order > order_a)
+    {
+        h.start_s += stretch;
+        h.end_s += stretch;
+        h.depart_s += stretch;
+    }
     bad.holes[a].depart_s += stretch;
     bad.park_times_s[k][1] += stretch;
     let err = check_fails_with(&dir, &bad, "are too close");
-    assert!(err.contains(&format!("at {}", plan.holes[a].id)), "{err}");
-    assert!(!err.contains("drilled at the same time"), "{err}");
+    // The replay sees boom k standing at a during the stretched wait, where its drilling
+    // overlaps nothing (the shifted holes after it may overlap others: not what is tested).
+    let id_a = &plan.holes[a].id;
+    let (wait_from, wait_to) = (plan.holes[a].end_s, bad.holes[a].depart_s);
+    let during_wait = err.lines().any(|l| {
+        let t: Option<f64> = l
+            .split(": at ")
+            .nth(1)
+            .and_then(|r| r.split(' ').next())
+            .and_then(|x| x.parse().ok());
+        l.contains(&format!("(at {id_a})"))
+            && l.contains("are too close")
+            && t.is_some_and(|t| t >= wait_from && t <= wait_to)
+    });
+    assert!(during_wait, "no clash at {id_a} during its wait:\n{err}");
+    let drilled = format!("hole {id_a}: drilled at the same time");
+    assert!(!err.contains(&drilled), "{err}");
 }
 
 fn check_fails_with(dir: &tempfile::TempDir, plan: &PlanFile, want: &str) -> String {

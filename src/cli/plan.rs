@@ -192,8 +192,15 @@ fn print_report(planned: &Planned, a: &PlanArgs) {
         s.makespan_s
     );
     outln!(
-        "  orders: the drilling-only search's ({:.1} s drilling apart) improved for the safe timeline over {} candidates ({} timed exactly, {} accepted, {} passes, {:.1} M grid cells{}; {} move/standing pairs settled)",
-        planned.schedule.makespan_s,
+        "  orders: {} improved for the safe timeline over {} candidates ({} timed exactly, {} accepted, {} passes, {:.1} M grid cells{}; {} move/standing pairs settled)",
+        if tl.started_apart {
+            "list scheduling clear of the other boom's hole".to_string()
+        } else {
+            format!(
+                "the drilling-only search's ({:.1} s drilling apart)",
+                planned.schedule.makespan_s
+            )
+        },
         tl.search.evaluations,
         tl.search.exact,
         tl.search.accepted,

@@ -4,11 +4,41 @@
 //! move from where it is, drills it, and its clock advances by move + drill. Work balances
 //! because the boom that is behind always chooses next; order is nearest-neighbour in move
 //! time. Conflicts are ignored here: the decoder orients them afterwards.
+//!
+//! [`greedy_apart`] is the same list scheduling for the safe timeline, where a boom occupies
+//! its hole until it leaves: it prefers the nearest hole that does not conflict with where
+//! the other boom stands now, and when every hole left does, takes the nearest one and waits
+//! until the other boom has left. It knows only stay-against-stay conflicts; the walk that
+//! times its orders keeps moves and parks apart as well.
 
 use super::model::{BOOMS, Problem};
 
 /// Orders per boom covering every hole some boom reaches, each on a boom that reaches it.
 pub fn greedy(p: &Problem) -> [Vec<usize>; BOOMS] {
+    list_schedule(p, false)
+}
+
+/// As [`greedy`], keeping each boom's next hole clear of where the other boom stands.
+pub fn greedy_apart(p: &Problem) -> [Vec<usize>; BOOMS] {
+    list_schedule(p, true)
+}
+
+fn list_schedule(p: &Problem, apart: bool) -> [Vec<usize>; BOOMS] {
+    let n = p.n;
+    let mut conflict = vec![false; if apart { n * n } else { 0 }];
+    if apart {
+        for c in &p.conflicts {
+            conflict[c.left * n + c.right] = c.left != c.right;
+        }
+    }
+    // Whether boom k at hole h conflicts with the other boom at hole g.
+    let clash = |k: usize, h: usize, g: usize| {
+        if k == 0 {
+            conflict[h * n + g]
+        } else {
+            conflict[g * n + h]
+        }
+    };
     let mut orders: [Vec<usize>; BOOMS] = [Vec::new(), Vec::new()];
     let mut left: Vec<bool> = (0..p.n)
         .map(|h| p.reaches(0, h) || p.reaches(1, h))
@@ -30,10 +60,26 @@ pub fn greedy(p: &Problem) -> [Vec<usize>; BOOMS] {
             (false, true) => 1,
             (true, true) => usize::from(clock_s[1] < clock_s[0]),
         };
-        let next = (0..p.n)
-            .filter(|&h| left[h] && p.reaches(k, h))
-            .map(|h| (h, p.move_s(k, at[k], h)))
-            .min_by(|a, b| a.1.total_cmp(&b.1));
+        // The other boom still stands at its hole while it drills there or has more to do
+        // (otherwise it has gone back to park).
+        let o = 1 - k;
+        let other_at = at[o].filter(|_| remaining[o] > 0 || clock_s[o] > clock_s[k]);
+        let nearest = |compatible: bool| {
+            (0..p.n)
+                .filter(|&h| left[h] && p.reaches(k, h))
+                .filter(|&h| !compatible || other_at.is_none_or(|g| !clash(k, h, g)))
+                .map(|h| (h, p.move_s(k, at[k], h)))
+                .min_by(|a, b| a.1.total_cmp(&b.1))
+        };
+        let next = if apart {
+            nearest(true).or_else(|| {
+                // Every hole left conflicts with the other boom's: wait for it to leave.
+                clock_s[k] = clock_s[k].max(clock_s[1 - k]);
+                nearest(false)
+            })
+        } else {
+            nearest(false)
+        };
         let Some((h, move_s)) = next else {
             remaining[k] = 0;
             continue;

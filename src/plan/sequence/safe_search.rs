@@ -149,6 +149,19 @@ pub fn walk_cost(chains: &[BoomChain; BOOMS], table: &mut ConflictTable) -> Safe
     SafeCost::NONE
 }
 
+/// The exact safe cost of `orders`.
+pub fn safe_cost<C: ChainConflicts>(
+    p: &Problem,
+    conflicts: &mut C,
+    orders: &[Vec<usize>; BOOMS],
+) -> Result<SafeCost, C::Error> {
+    let chains = chains_of(p, orders);
+    let mut table = conflicts.table(orders, &chains, true)?;
+    let mut cost = walk_cost(&chains, &mut table);
+    cost.bad_moves = conflicts.bad_moves(orders);
+    Ok(cost)
+}
+
 /// What the search did.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct SafeSearchStats {

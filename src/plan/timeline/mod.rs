@@ -25,6 +25,7 @@ mod oracle;
 use super::clearance::ClearanceModel;
 use super::pairs::Posed;
 use super::pipeline::{PlanError, PlanRequest};
+use super::sequence::construct::greedy_apart;
 use super::sequence::decode::Decoder;
 use super::sequence::events::{Activity, ActivityConflict, BoomChain};
 use super::sequence::grid::{ConflictTable, Finishable};
@@ -85,6 +86,9 @@ pub struct Timeline {
     pub search: SafeSearchStats,
     /// The search's walk makespan (before the final timing's flips), s; `None` if off.
     pub searched_s: Option<f64>,
+    /// Whether the kept result started from the clear-of-the-other-boom list schedule
+    /// rather than the drilling-only search's orders (both are searched).
+    pub started_apart: bool,
     /// Move-against-standing pairs whose clearance was settled (boxes or sampling).
     pub pairs_checked: usize,
     /// Clarabel's timing LP on the final orientation (`None` when `search.lp_check` is off).
@@ -125,6 +129,9 @@ pub(crate) fn safe_timeline(
         &req.park,
         slack_mm,
     )?;
+    // Two starts: the drilling-only search's orders, and list scheduling that keeps each
+    // boom's next hole clear of where the other stands. Each is searched with the full
+    // limits, sharing the cache, and the better result is kept.
     let mut orders = schedule.sequence.orders.clone();
     let limits = SafeSearchLimits {
         neighbours: req.settings.search.neighbours,
@@ -132,12 +139,19 @@ pub(crate) fn safe_timeline(
         max_evaluations: req.settings.search.timeline_evaluations,
         max_cells: req.settings.search.timeline_cells,
     };
-    let (searched, search) = if limits.max_evaluations == 0 {
-        (None, SafeSearchStats::default())
-    } else {
+    let (mut searched, mut search, mut from_apart) = (None, SafeSearchStats::default(), false);
+    if limits.max_evaluations > 0 {
         let (c, s) = improve_safe(&p, &mut oracle, &mut orders, limits)?;
-        (Some(c), s)
-    };
+        let mut apart = greedy_apart(&p);
+        let (ca, sa) = improve_safe(&p, &mut oracle, &mut apart, limits)?;
+        from_apart = ca.better_than(&c);
+        (searched, search) = if from_apart {
+            orders = apart;
+            (Some(ca), sa)
+        } else {
+            (Some(c), s)
+        };
+    }
     let chains = chains_of(&p, &orders);
     let mut table = oracle.table(&orders, &chains, true)?;
     let acts = [chains[0].activities(), chains[1].activities()];
@@ -180,6 +194,7 @@ pub(crate) fn safe_timeline(
             drilling_apart_s,
             search,
             searched_s: searched.map(|c| c.makespan_s),
+            started_apart: from_apart,
             pairs_checked: oracle.settled,
             safe: *safe,
             max_flips,
