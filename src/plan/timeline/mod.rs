@@ -9,8 +9,11 @@
 //!
 //! **Orders.** The sequencing stage's orders keep only drilling apart. The safe-timeline
 //! search ([`crate::plan::sequence::safe_search`]) improves them with the safe makespan as
-//! the objective (parks enforced first), up to `search.timeline_evaluations` candidates; the
-//! conflicts of every candidate's moves come from the same cache.
+//! the objective (moves clear of rock first, then parks enforced), within the limits of the
+//! rig file's `planning.search`. It runs twice, from those orders and from list scheduling
+//! that keeps each boom's next hole clear of where the other stands
+//! ([`crate::plan::sequence::construct::greedy_apart`]), and the better result is kept; every
+//! candidate's conflicts come from one cache.
 //!
 //! **Parks.** A boom stands at park (its stow joints, or the laser alignment by default)
 //! before its first move and after its last. Conflicts with a park are enforced whenever the
