@@ -1,6 +1,6 @@
 //! The what-if's scenario plan: at the nominal scenario it agrees with the full plan and
-//! changes nothing; its conflict pruning finds every conflict a brute force finds; and the
-//! holes out of reach grow with the muck.
+//! changes nothing, its safe makespan included; its conflict pruning (stays and transits)
+//! finds every conflict a brute force finds; and the holes out of reach grow with the muck.
 
 use jumbo::face::Face;
 use jumbo::pattern::{Limits, Pattern, check, parse};
@@ -12,7 +12,10 @@ use jumbo::whatif::context::nominal_scenario;
 use jumbo::whatif::evaluate::run_method;
 use jumbo::whatif::rng::Stream;
 use jumbo::whatif::sensors::sense_scenario;
-use jumbo::whatif::{Axis, Context, NoiseModel, SweepSpec, WhatifMethod, paper_parking, replan};
+use jumbo::whatif::transits::Pruning;
+use jumbo::whatif::{
+    Axis, Context, NoiseModel, SweepSpec, WhatifMethod, paper_parking, replan, replan_with,
+};
 use nalgebra::{Point3, Translation3};
 
 const PATTERN: &str = include_str!("../patterns/paper-roadway-burn.ron");
@@ -110,9 +113,48 @@ fn compare_with_full_plan(scenario: &jumbo::whatif::Scenario, same_sequence: boo
     assert!(both >= 15, "{both} holes in both plans");
     if same_sequence {
         assert_eq!(both, ours.assigned.iter().flatten().count());
-        let (a, b) = (ours.retimed.schedule.makespan_s, full.schedule.makespan_s);
-        assert!((a - b).abs() < 1e-3, "makespan {a} vs the full plan's {b}");
+        assert_eq!(ours.retimed.orders, full.timeline.orders);
+        let (a, b) = (ours.retimed.makespan_s(), full.timeline.safe.makespan_s);
+        assert!(
+            (a - b).abs() < 1e-6,
+            "safe makespan {a} vs the full plan's {b}"
+        );
+        let c = &full.timeline.counts;
+        assert_eq!(ours.retimed.hole_conflicts.len(), c.stay_stay);
+        assert_eq!(ours.retimed.transits.transit_stay, c.transit_stay);
+        assert_eq!(ours.retimed.transits.transit_transit, c.transit_transit);
     }
+}
+
+#[test]
+fn at_the_nominal_scenario_the_safe_makespan_is_the_full_plans() {
+    // The scenario plan takes the timeline's orders (not the drilling-interval search's),
+    // its chains and conflicts, and times them as the full plan does.
+    let (rig, site, pattern) = (paper_rig(), paper_site(), pattern());
+    let ctx = Context::new(&rig, &site, &pattern, NoiseModel::default(), vec![]).unwrap();
+    let scenario = nominal_scenario();
+    let pose = scenario.carriage_in_face(&rig, &ctx.tracks);
+    let req = PlanRequest {
+        rig: &rig,
+        site: &site,
+        pattern: &pattern,
+        carriage_in_face: pose,
+        left_ahead_mm: scenario.left_ahead_mm,
+        method: "nominal",
+        park: ctx.nominal.park,
+        settings: &rig.planning,
+    };
+    let full = plan(&req).unwrap();
+    let face = Face::through_lasers(site.laser_left, site.laser_right, 0.0);
+    let ours = replan(&ctx, &pose, &face, &ctx.nominal.park).unwrap();
+    let safe = full.timeline.safe.makespan_s;
+    assert!((ctx.nominal.makespan_s - safe).abs() < 1e-9);
+    assert!(
+        (ours.retimed.makespan_s() - safe).abs() < 1e-6,
+        "{} vs {safe}",
+        ours.retimed.makespan_s()
+    );
+    assert_eq!(ours.retimed.conflicts, full.timeline.conflicts);
 }
 
 #[test]
@@ -149,8 +191,8 @@ fn the_pruned_conflicts_are_the_brute_force_conflicts() {
         let scenario = spec.scenario(i, &mut Stream::for_scenario(5, i));
         let pose = scenario.carriage_in_face(&rig, &ctx.tracks);
         let plan = replan(&ctx, &pose, &scenario.face(&site), &ctx.nominal.park).unwrap();
-        let (pruned, queries) =
-            scenario_conflicts(&ctx.nominal.model, &ctx.nominal, &plan.assigned);
+        let found = scenario_conflicts(&ctx.nominal.model, &ctx.nominal, &plan.assigned);
+        let (pruned, queries) = (found.conflicts, found.queries);
         let on = |s: Side| {
             plan.assigned
                 .iter()
@@ -178,6 +220,35 @@ fn the_pruned_conflicts_are_the_brute_force_conflicts() {
         pruned_any |= queries < pairs;
     }
     assert!(pruned_any, "the bound never saved a query");
+}
+
+#[test]
+fn the_pruned_transit_conflicts_are_the_brute_force_conflicts() {
+    let (rig, site, pattern) = (paper_rig(), paper_site(), pattern());
+    let ctx = Context::new(&rig, &site, &pattern, NoiseModel::default(), vec![]).unwrap();
+    let spec = spec(Axis::Uniform { lo: 0.0, hi: 800.0 }, 4);
+    let mut saved = false;
+    for i in 0..spec.len() as u64 {
+        let scenario = spec.scenario(i, &mut Stream::for_scenario(11, i));
+        let pose = scenario.carriage_in_face(&rig, &ctx.tracks);
+        let face = scenario.face(&site);
+        let park = ctx.nominal.park;
+        let pruned = replan_with(&ctx, &pose, &face, &park, Pruning::Coarse).unwrap();
+        let brute = replan_with(&ctx, &pose, &face, &park, Pruning::None).unwrap();
+        let (p, b) = (&pruned.retimed, &brute.retimed);
+        assert_eq!(p.conflicts, b.conflicts, "scenario {i}");
+        assert_eq!(p.transits.transit_stay, b.transits.transit_stay);
+        assert_eq!(p.transits.transit_transit, b.transits.transit_transit);
+        assert!(b.transits.transit_stay > 0 && b.transits.transit_transit > 0);
+        saved |= p.transits.motion_checks < b.transits.motion_checks
+            && p.transits.fine_boxes < b.transits.fine_boxes;
+        let same = |x: f64, y: f64| (x.is_nan() && y.is_nan()) || (x - y).abs() < 1e-9;
+        assert!(same(p.makespan_s(), b.makespan_s()), "scenario {i}");
+    }
+    assert!(
+        saved,
+        "the certificates never saved a motion check or a sweep"
+    );
 }
 
 #[test]

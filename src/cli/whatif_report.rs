@@ -9,10 +9,10 @@ use serde_json::json;
 
 use super::whatif_args::WhatifArgs;
 
-const HEADER: &str = "scenario,method,muck_mm,muck_left_minus_right_mm,muck_front_minus_back_mm,park_distance_mm,yaw_deg,e_true_mm,left_ahead_mm,roll_deg,pitch_deg,status,h_true_mm,e_est_mm,h_est_mm,e_error_mm,h_error_mm,pose_error_mm,pose_error_deg,collar_pos_mean_mm,collar_pos_p95_mm,collar_pos_max_mm,collar_other_mean_mm,collar_other_p95_mm,collar_other_max_mm,bottom_pos_mean_mm,bottom_pos_p95_mm,bottom_pos_max_mm,bottom_other_mean_mm,bottom_other_p95_mm,bottom_other_max_mm,drilled,unreachable,clearance_violations,makespan_s,makespan_change_s,makespan_change_pct,conflicts,boom_violations";
+const HEADER: &str = "scenario,method,muck_mm,muck_left_minus_right_mm,muck_front_minus_back_mm,park_distance_mm,yaw_deg,e_true_mm,left_ahead_mm,roll_deg,pitch_deg,status,h_true_mm,e_est_mm,h_est_mm,e_error_mm,h_error_mm,pose_error_mm,pose_error_deg,collar_pos_mean_mm,collar_pos_p95_mm,collar_pos_max_mm,collar_other_mean_mm,collar_other_p95_mm,collar_other_max_mm,bottom_pos_mean_mm,bottom_pos_p95_mm,bottom_pos_max_mm,bottom_other_mean_mm,bottom_other_p95_mm,bottom_other_max_mm,drilled,unreachable,clearance_violations,makespan_s,makespan_change_s,makespan_change_pct,conflicts,transit_conflicts,boom_violations,timing";
 
 /// Empty cells after the status and H of a row without an estimate.
-const EMPTY_CELLS: usize = 26;
+const EMPTY_CELLS: usize = 28;
 
 /// A number with `d` decimals, empty when it is not finite.
 fn num(v: f64, d: usize) -> String {
@@ -30,7 +30,9 @@ fn spread_cells(s: &Spread) -> String {
 /// One row per scenario × method. A scenario the booms cannot align from gets one row per
 /// method with status `aim-failed` (`locate-failed`, `plan-failed` likewise); the "pos"
 /// columns are the method's positioning side (the left half of the face for dual and
-/// fused). The makespan change is against the nominal plan's makespan (`nominal_s`).
+/// fused). The makespan is the scenario plan's safe makespan, its change against the nominal
+/// plan's (`nominal_s`); `timing` is `safe`, or the quoted reason the orders could not be
+/// timed safely (the makespan cells are then empty).
 pub fn csv(outcomes: &[ScenarioOutcome], methods: &[WhatifMethod], nominal_s: f64) -> String {
     let mut out = String::from(HEADER);
     out.push('\n');
@@ -86,7 +88,7 @@ pub fn csv(outcomes: &[ScenarioOutcome], methods: &[WhatifMethod], nominal_s: f6
             let drilled = m.holes.len() - m.unreachable;
             let _ = writeln!(
                 out,
-                "{},ok,{h_true},{},{},{},{},{},{},{},{},{},{},{drilled},{},{},{},{},{},{},{}",
+                "{},ok,{h_true},{},{},{},{},{},{},{},{},{},{},{drilled},{},{},{},{},{},{},{},{},{}",
                 lead(m.method),
                 num(est.e_mm, 3),
                 num(est.h_mm, 3),
@@ -104,11 +106,21 @@ pub fn csv(outcomes: &[ScenarioOutcome], methods: &[WhatifMethod], nominal_s: f6
                 num(m.makespan_change_s, 3),
                 num(100.0 * m.makespan_change_s / nominal_s, 3),
                 m.conflicts,
-                m.boom_violations
+                m.transit_conflicts,
+                m.boom_violations,
+                timing_cell(m.timing_error.as_deref())
             );
         }
     }
     out
+}
+
+/// `safe`, or the reason quoted as a CSV field.
+fn timing_cell(error: Option<&str>) -> String {
+    match error {
+        None => "safe".into(),
+        Some(e) => format!("\"{}\"", e.replace('"', "\"\"")),
+    }
 }
 
 /// The summary as a table on stdout.
@@ -125,7 +137,7 @@ pub fn print_table(
         a.seed, a.noise_encoder_deg, a.noise_feed_mm, a.noise_tilt_deg
     );
     println!(
-        "  {:<18} {:>6} {:>14} {:>14} {:>16} {:>16} {:>14} {:>8} {:>7} {:>7} {:>9} {:>7} {:>6} {:>5}",
+        "  {:<18} {:>6} {:>14} {:>14} {:>16} {:>16} {:>14} {:>8} {:>7} {:>7} {:>9} {:>7} {:>6} {:>6} {:>5} {:>6}",
         "method",
         "ok",
         "|dE| mean/p95",
@@ -139,12 +151,14 @@ pub fn print_table(
         "makespan",
         "dT",
         "confl",
-        "b2b"
+        "trans",
+        "b2b",
+        "unsafe"
     );
     let pair = |a: f64, b: f64| format!("{:.1}/{:.1}", a, b);
     for s in summary {
         println!(
-            "  {:<18} {:>6} {:>14} {:>14} {:>16} {:>16} {:>14} {:>8} {:>7.1} {:>7.1} {:>9.1} {:>7} {:>6.1} {:>5.2}",
+            "  {:<18} {:>6} {:>14} {:>14} {:>16} {:>16} {:>14} {:>8} {:>7.1} {:>7.1} {:>9.1} {:>7} {:>6.1} {:>6.1} {:>5.2} {:>6}",
             s.method.name(),
             s.located,
             pair(s.e_error_mm.mean, s.e_error_mm.p95),
@@ -158,11 +172,13 @@ pub fn print_table(
             s.makespan_s.mean,
             format!("{:+.1}%", 100.0 * s.makespan_change_s.mean / nominal_s),
             s.conflicts_mean,
-            s.boom_violations_mean
+            s.transit_conflicts_mean,
+            s.boom_violations_mean,
+            s.timing_unresolved
         );
     }
     println!(
-        "  errors in mm; \"pos\" is the positioning boom's half of the face (left half for dual/fused); excess = other-side mean collar error over the positioning side's (the paper: 94 %); unreach = holes per scenario the plan from the estimate gives no boom (out of reach, or too close to rock or carriage there); too near = drilled holes per scenario whose configuration, where the rig really stands, is closer to rock or carriage than the margins; makespan = mean of the scenario plans (the nominal plan's sequence re-timed), s; dT = its mean change from the nominal plan's {nominal_s:.1} s; confl = boom-to-boom conflicts per scenario plan; b2b = pairs drilled at the same time closer than the boom-to-boom margin"
+        "  errors in mm; \"pos\" is the positioning boom's half of the face (left half for dual/fused); excess = other-side mean collar error over the positioning side's (the paper: 94 %); unreach = holes per scenario the plan from the estimate gives no boom (out of reach, or too close to rock or carriage there); too near = drilled holes per scenario whose configuration, where the rig really stands, is closer to rock or carriage than the margins; makespan = mean safe makespan of the scenario plans (the nominal plan's timeline orders timed so that no activity of one boom, moves included, overlaps a conflicting one of the other), s; dT = its mean change from the nominal plan's safe {nominal_s:.1} s; confl = boom-to-boom conflicts between holes per scenario plan; trans = conflicts of a move with a stay or a move; b2b = stays of the two booms at the same time closer than the boom-to-boom margin; unsafe = scenarios whose orders could not be timed safely (left out of makespan and dT)"
     );
 }
 
@@ -209,6 +225,8 @@ pub fn summary_json(
                 "makespan_s": spread_json(&s.makespan_s),
                 "makespan_change_s": spread_json(&s.makespan_change_s),
                 "conflicts_mean": s.conflicts_mean,
+                "transit_conflicts_mean": s.transit_conflicts_mean,
+                "timing_unresolved": s.timing_unresolved,
                 "boom_violations_mean": s.boom_violations_mean,
             })
         })

@@ -4,7 +4,7 @@
 //! A conflict is a hole `a` on the left boom and a hole `b` on the right whose configurations
 //! come closer than the boom-to-boom margin. Only the pairs the scenario's assignment makes
 //! possible are examined (left-assigned × right-assigned), which are the only ones the
-//! re-timed sequence can make active.
+//! re-timed orders can make active (as stay-against-stay conflicts, [`super::retime`]).
 //!
 //! **Why the pruning is conservative.** Both booms' solids live in the carriage frame {C},
 //! so a pair's slack σ(q_L, q_R) = min over solid pairs (distance − margin) depends on the
@@ -22,7 +22,7 @@
 //! the pair is clear. Only what survives both is measured exactly
 //! (`ClearanceModel::boom_to_boom`). No conflict can be missed (and
 //! `tests/whatif_plan.rs` compares with a brute force); the what-if also re-measures every
-//! pair the schedule drills at the same time, without either bound
+//! pair of stays the safe times let overlap, without either bound
 //! ([`overlapping_violations`]), as a check.
 //!
 //! The first bound is free but weak away from the nominal (M is some 7 m per radian of the
@@ -31,16 +31,33 @@
 
 use super::nominal::NominalPlan;
 use super::replan::Assigned;
+use super::retime::Retimed;
 use crate::plan::clearance::{ClearanceModel, PosedBoom};
-use crate::plan::sequence::{Conflict, Schedule};
+use crate::plan::sequence::Conflict;
+use crate::plan::sequence::events::span;
 use crate::rig::Side;
 
-/// The conflicts among `assigned`, and how many pairs needed a distance query.
+/// The stay-against-stay conflicts of a scenario plan.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HoleConflicts {
+    /// Left hole × right hole pairs closer than the margin, in (left, right) order.
+    pub conflicts: Vec<Conflict>,
+    /// Pairs that needed a distance query.
+    pub queries: usize,
+    /// `slack_mm[a][b]`: the slack of hole a on the left against hole b on the right, mm:
+    /// measured where queried, else the (non-negative) lower bound that cleared the pair;
+    /// +∞ where the pair was not examined (not both assigned to those booms).
+    pub slack_mm: Vec<Vec<f64>>,
+    /// `measured[a][b]`: whether `slack_mm[a][b]` was measured (else it is a bound).
+    pub measured: Vec<Vec<bool>>,
+}
+
+/// The conflicts among `assigned`, how many pairs needed a distance query, and their slacks.
 pub fn scenario_conflicts(
     model: &ClearanceModel,
     nominal: &NominalPlan,
     assigned: &[Option<Assigned>],
-) -> (Vec<Conflict>, usize) {
+) -> HoleConflicts {
     // M per assigned hole: how far its boom's solids may have moved from the nominal.
     let travel = |h: usize, a: &Assigned| -> f64 {
         let k = usize::from(a.side == Side::Right);
@@ -60,6 +77,9 @@ pub fn scenario_conflicts(
     let (left, right) = (on(Side::Left), on(Side::Right));
     let mut conflicts = Vec::new();
     let mut queries = 0;
+    let n = assigned.len();
+    let mut slack_mm = vec![vec![f64::INFINITY; n]; n];
+    let mut measured = vec![vec![false; n]; n];
     for &(a, la, ml) in &left {
         for &(b, rb, mr) in &right {
             let s0 = nominal.slack_mm[a][b];
@@ -68,49 +88,76 @@ pub fn scenario_conflicts(
             } else {
                 f64::NEG_INFINITY
             };
-            if bound >= 0.0 || capsules_clear(model, &la.posed, &rb.posed) {
+            if bound >= 0.0 {
+                slack_mm[a][b] = bound;
+                continue;
+            }
+            let capsules = capsule_slack_mm(model, &la.posed, &rb.posed);
+            if capsules >= 0.0 {
+                slack_mm[a][b] = capsules;
                 continue;
             }
             queries += 1;
-            if !model.boom_to_boom(&la.posed, &rb.posed).is_clear() {
+            let c = model.boom_to_boom(&la.posed, &rb.posed);
+            slack_mm[a][b] = c.slack_mm();
+            measured[a][b] = true;
+            if !c.is_clear() {
                 conflicts.push(Conflict { left: a, right: b });
             }
         }
     }
-    (conflicts, queries)
+    HoleConflicts {
+        conflicts,
+        queries,
+        slack_mm,
+        measured,
+    }
 }
 
-/// Whether the bounding capsules of every solid pair keep the larger boom-to-boom margin.
-fn capsules_clear(model: &ClearanceModel, a: &PosedBoom, b: &PosedBoom) -> bool {
+/// A lower bound on the slack from the bounding capsules: the least over solid pairs of the
+/// capsules' distance less the larger boom-to-boom margin, mm (≥ 0: the pair is clear).
+fn capsule_slack_mm(model: &ClearanceModel, a: &PosedBoom, b: &PosedBoom) -> f64 {
     let m = model.margins();
     let margin = m.boom_to_boom_mm.max(m.arm_to_arm_mm);
-    a.solids().iter().all(|sa| {
-        b.solids()
-            .iter()
-            .all(|sb| sa.distance_lower_bound(sb) >= margin)
-    })
+    let mut least = f64::INFINITY;
+    for sa in a.solids() {
+        for sb in b.solids() {
+            least = least.min(sa.distance_lower_bound(sb) - margin);
+        }
+    }
+    least
 }
 
-/// Pairs the schedule drills at the same time (their drilling intervals overlap) that break
-/// the boom-to-boom margin, each measured exactly. The solids are in {C}, so this holds at
-/// the true pose as at the estimate; a correct plan has none.
+/// Stays of the two booms that the safe times let overlap (beyond 1e-9 s) and whose
+/// configurations break the boom-to-boom margin, each measured exactly. The solids are in
+/// {C}, so this holds at the true pose as at the estimate; a correct plan has none.
 pub fn overlapping_violations(
     model: &ClearanceModel,
-    schedule: &Schedule,
+    retimed: &Retimed,
     assigned: &[Option<Assigned>],
 ) -> usize {
-    let on = |side: Side| {
-        schedule
-            .holes
-            .iter()
-            .filter(move |s| s.boom == side)
-            .filter_map(|s| Some((s, assigned[s.hole].as_ref()?)))
+    const EPS_S: f64 = 1e-9;
+    let Ok(safe) = &retimed.timing else {
+        return 0;
     };
+    // (span, solids) of every stay of boom k.
+    let stays = |k: usize| -> Vec<((f64, f64), &PosedBoom)> {
+        retimed.orders[k]
+            .iter()
+            .enumerate()
+            .filter_map(|(i, &h)| {
+                let a = assigned.get(h)?.as_ref()?;
+                let j = 2 * i + 2;
+                (j + 1 < safe.times[k].len()).then(|| (span(&safe.times[k], j), &a.posed))
+            })
+            .collect()
+    };
+    let (left, right) = (stays(0), stays(1));
     let mut count = 0;
-    for (sl, al) in on(Side::Left) {
-        for (sr, ar) in on(Side::Right) {
-            let overlap = sl.start_s < sr.end_s && sr.start_s < sl.end_s;
-            if overlap && !model.boom_to_boom(&al.posed, &ar.posed).is_clear() {
+    for (l, pl) in &left {
+        for (r, pr) in &right {
+            let overlap = l.0 < r.1 - EPS_S && r.0 < l.1 - EPS_S;
+            if overlap && !model.boom_to_boom(pl, pr).is_clear() {
                 count += 1;
             }
         }

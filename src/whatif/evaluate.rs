@@ -1,6 +1,6 @@
 //! One scenario through every method: sense, locate, plan on the estimate (the scenario
 //! plan of [`super::replan`]), drill on the truth ([`super::drill`]), and summarise the pose
-//! and hole errors, the feasibility and the makespan.
+//! and hole errors, the feasibility and the safe makespan.
 
 use super::conflicts::overlapping_violations;
 use super::context::Context;
@@ -47,17 +47,25 @@ pub struct MethodOutcome {
     /// Drilled holes whose configuration, where the rig really stands, comes closer to the
     /// rock or the carriage than the rig's margins.
     pub clearance_violations: usize,
-    /// The scenario plan's makespan, s (NaN without a plan).
+    /// The scenario plan's safe makespan (no activity of one boom overlaps a conflicting
+    /// one of the other, moves included), s; NaN without a plan or a safe timing.
     pub makespan_s: f64,
-    /// Its change from the nominal plan's makespan, s.
+    /// Its change from the nominal plan's safe makespan, s.
     pub makespan_change_s: f64,
-    /// Boom-to-boom conflicts between the holes the two booms were given (all active).
+    /// Boom-to-boom conflicts between the holes the two booms were given (stay against
+    /// stay).
     pub conflicts: usize,
-    /// Pairs of holes drilled at the same time whose configurations break the boom-to-boom
-    /// margin (the solids are in the carriage frame, so this is the same at the true pose).
+    /// Conflicts of a move of one boom with a stay or a move of the other.
+    pub transit_conflicts: usize,
+    /// Pairs of stays, one per boom, that the safe times let overlap and whose
+    /// configurations break the boom-to-boom margin (the solids are in the carriage frame, so
+    /// this is the same at the true pose).
     pub boom_violations: usize,
     /// Why the scenario could not be planned, if it could not.
     pub plan_error: Option<String>,
+    /// Why the plan's orders could not be timed safely, if they could not (the holes are
+    /// still drilled and measured; the makespan is NaN).
+    pub timing_error: Option<String>,
 }
 
 /// A method's estimate and how far it is from the truth.
@@ -145,8 +153,10 @@ pub fn run_method(
         makespan_s: f64::NAN,
         makespan_change_s: f64::NAN,
         conflicts: 0,
+        transit_conflicts: 0,
         boom_violations: 0,
         plan_error: None,
+        timing_error: None,
     };
     let loc = match locate(&inputs, &method.locate_method(sensed)) {
         Ok(l) => l,
@@ -204,10 +214,12 @@ pub fn run_method(
     out.unreachable = out.holes.iter().filter(|h| h.boom.is_none()).count();
     out.clearance_violations = clearance_violations(ctx, &belief, &plan);
     out.errors = side_errors(&out.holes, method);
-    let schedule = &plan.retimed.schedule;
-    out.makespan_s = schedule.makespan_s;
-    out.makespan_change_s = schedule.makespan_s - ctx.nominal.makespan_s;
-    out.conflicts = plan.retimed.conflicts.len();
+    let retimed = &plan.retimed;
+    out.makespan_s = retimed.makespan_s();
+    out.makespan_change_s = out.makespan_s - ctx.nominal.makespan_s;
+    out.conflicts = retimed.hole_conflicts.len();
+    out.transit_conflicts = retimed.transits.transit_stay + retimed.transits.transit_transit;
+    out.timing_error = retimed.timing.as_ref().err().cloned();
     out.boom_violations = boom_violations(ctx, &plan);
     out
 }
@@ -215,7 +227,7 @@ pub fn run_method(
 /// [`overlapping_violations`] of a scenario plan, with the nominal model (a boom-to-boom
 /// query does not depend on the carriage pose or the rock).
 fn boom_violations(ctx: &Context, plan: &ScenarioPlan) -> usize {
-    overlapping_violations(&ctx.nominal.model, &plan.retimed.schedule, &plan.assigned)
+    overlapping_violations(&ctx.nominal.model, &plan.retimed, &plan.assigned)
 }
 
 /// The hole errors split into the method's positioning side and the other side.

@@ -7,8 +7,9 @@
 //! pose and adds noise; [`method`] names the compared methods; [`context`] holds what a
 //! sweep shares, including the [`nominal`] plan (the full plan once, at a nominal scenario);
 //! [`replan`] makes each scenario's plan from the estimate, warm-started from it, with
-//! [`conflicts`] (boom-to-boom, pruned conservatively) and [`retime`] (the nominal sequence
-//! re-timed); [`drill`] drills that plan on the truth by FK ([`execute`] is the plan-free
+//! [`conflicts`] (boom-to-boom at the holes) and [`transits`] (moves against stays and
+//! moves), both pruned conservatively, and [`retime`] (the nominal timeline's orders timed
+//! safely); [`drill`] drills that plan on the truth by FK ([`execute`] is the plan-free
 //! version: design lengths, each hole's own half's boom); [`evaluate`] runs one scenario
 //! through every method; [`sweep`] runs them all in parallel; [`stats`] summarises;
 //! [`paper`] reproduces Figs. 11-13. No IO.
@@ -29,6 +30,7 @@ pub mod scenario;
 pub mod sensors;
 pub mod stats;
 pub mod sweep;
+pub mod transits;
 
 pub use context::Context;
 pub use evaluate::{Estimate, MethodOutcome, ScenarioOutcome, SideErrors, run_scenario};
@@ -36,7 +38,7 @@ pub use execute::{Belief, HoleOutcome, WarmStarts, execute};
 pub use method::WhatifMethod;
 pub use nominal::{NominalError, NominalPlan};
 pub use paper::{HoleError, ThetaPoint, hole_errors, paper_parking, theta_sweep};
-pub use replan::{ReplanError, ScenarioPlan, replan};
+pub use replan::{ReplanError, ScenarioPlan, replan, replan_with};
 pub use sample::{Axis, SweepSpec};
 pub use scenario::{Scenario, TrackGeometry};
 pub use sensors::{NoiseModel, Sensed};

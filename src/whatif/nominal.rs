@@ -2,16 +2,15 @@
 //! nominal scenario ([`super::context::nominal_scenario`]: level, on the centreline, 400 mm
 //! of muck, 5400 mm from a flat face), with the planner knowing the truth. Every scenario
 //! plan ([`super::replan`]) starts from it: its joints warm-start the IK, its boom-to-boom
-//! slack table lets most pairs be cleared without a distance query, and its sequence is what
-//! a scenario re-times.
+//! slack table lets most pairs be cleared without a distance query, and its safe timeline's
+//! orders are what a scenario re-times (`Planned.timeline.orders`, which the plan file holds;
+//! they need not be the drilling-interval search's).
 //!
 //! The full plan does not return the joints of every (hole, boom), only of the holes it
 //! schedules, so they are solved again here by the same functions on the same inputs
 //! (`plan::targets::joint_targets` then `plan::pairs::static_clearance`), which is
 //! deterministic: the result is checked against the plan's schedule instance (a boom reaches
 //! a hole in one exactly when it does in the other).
-
-use std::collections::HashMap;
 
 use super::scenario::{Scenario, TrackGeometry};
 use super::sensors::{AlignmentHabit, ideal_readings};
@@ -24,7 +23,6 @@ use crate::plan::clearance::{ClearanceError, ClearanceModel, MotionBound};
 use crate::plan::collars::place;
 use crate::plan::pairs::static_clearance;
 use crate::plan::pipeline::{PlanError, PlanRequest, face_plane, plan};
-use crate::plan::sequence::Sequence;
 use crate::plan::targets::{alternative_preferences, hole_task, joint_targets};
 use crate::rig::{JointVector, Rig, Side};
 use crate::site::Site;
@@ -76,14 +74,14 @@ pub struct NominalPlan {
     /// `slack_mm[a][b]`: boom-to-boom slack (distance less margin) of hole a on the left and
     /// hole b on the right, mm; +∞ where either configuration is missing.
     pub slack_mm: Vec<Vec<f64>>,
-    /// The plan's sequence.
-    pub sequence: Sequence,
-    /// The orientation of each of the plan's conflicts, by (left hole, right hole).
-    pub left_first: HashMap<(usize, usize), bool>,
+    /// The safe timeline's hole orders per boom (left, right).
+    pub orders: [Vec<usize>; 2],
     /// The boom each hole is scheduled on, `None` if the plan leaves it out.
     pub boom: Vec<Option<Side>>,
-    /// The plan's makespan, s.
+    /// The plan's safe makespan (`Planned.timeline.safe.makespan_s`), s.
     pub makespan_s: f64,
+    /// The flip limit the plan's safe timing used (scenario plans use the same).
+    pub max_flips: usize,
     /// Each boom's motion bound (left, right), for the conflict pruning.
     pub bounds: [MotionBound; 2],
     /// The clearance model at the nominal pose (its boom-to-boom queries hold at any pose).
@@ -179,16 +177,14 @@ impl NominalPlan {
                     .collect()
             })
             .collect();
-        let schedule = &planned.schedule;
-        let conflicts = &planned.schedule_instance.conflicts;
-        let left_first = conflicts
-            .iter()
-            .zip(&schedule.sequence.left_first)
-            .map(|(c, &lf)| ((c.left, c.right), lf))
-            .collect();
+        let timeline = &planned.timeline;
         let mut boom = vec![None; n];
-        for sh in &schedule.holes {
-            boom[sh.hole] = Some(sh.boom);
+        for (k, side) in Side::BOTH.into_iter().enumerate() {
+            for &h in &timeline.orders[k] {
+                if let Some(b) = boom.get_mut(h) {
+                    *b = Some(side);
+                }
+            }
         }
         Ok(NominalPlan {
             scenario: *scenario,
@@ -202,10 +198,10 @@ impl NominalPlan {
             closest,
             alternatives,
             slack_mm,
-            sequence: schedule.sequence.clone(),
-            left_first,
+            orders: timeline.orders.clone(),
             boom,
-            makespan_s: schedule.makespan_s,
+            makespan_s: timeline.safe.makespan_s,
+            max_flips: timeline.max_flips,
             bounds: [
                 MotionBound::new(&rig.left, &s.clearance.left),
                 MotionBound::new(&rig.right, &s.clearance.right),

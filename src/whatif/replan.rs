@@ -18,8 +18,9 @@
 //!    believes), re-solving with the feed turned like the full plan
 //!    (`plan::targets::alternative_preferences`, each warm-started from the nominal's
 //!    solution for the same preference) before giving the boom up.
-//! 4. Boom-to-boom conflicts between the holes each boom was given ([`super::conflicts`],
-//!    pruned conservatively) and the nominal sequence re-timed on them ([`super::retime`]).
+//! 4. Boom-to-boom conflicts between the holes each boom was given ([`super::conflicts`])
+//!    and between their moves ([`super::transits`]), pruned conservatively, and the nominal
+//!    timeline's orders re-timed safely on them ([`super::retime`]).
 //!
 //! Where it deviates from the full plan: no assignment or sequencing search (the nominal
 //! plan's orders are kept); one boom's target per hole rather than both; fewer IK seeds
@@ -31,7 +32,8 @@
 use super::conflicts::scenario_conflicts;
 use super::context::Context;
 use super::nominal::NominalPlan;
-use super::retime::{Retimed, retime};
+use super::retime::{RetimeInput, Retimed, retime};
+use super::transits::Pruning;
 use crate::face::Face;
 use crate::ik::{IkOptions, solve};
 use crate::kinematics::Pose;
@@ -40,7 +42,7 @@ use crate::plan::clearance::{ClearanceError, ClearanceModel, PosedBoom};
 use crate::plan::collars::{PlacedHole, place};
 use crate::plan::depth::{DepthError, DepthOutcome, compensate};
 use crate::plan::pipeline::{depth_input, face_plane, target_z};
-use crate::plan::sequence::{ScheduleError, TimingError};
+use crate::plan::sequence::TimingError;
 use crate::plan::settings::PlanningSettings;
 use crate::plan::targets::{alternative_preferences, hole_task};
 use crate::rig::{JointVector, Side};
@@ -60,9 +62,9 @@ pub enum ReplanError {
     /// A drill or move time could not be computed.
     #[error(transparent)]
     Timing(#[from] TimingError),
-    /// The re-timed sequence was rejected.
-    #[error("re-timing: {0}")]
-    Schedule(#[from] ScheduleError),
+    /// An invariant of the scenario plan failed: a bug, reported rather than panicking.
+    #[error("internal error (a bug): {0}")]
+    Internal(String),
 }
 
 /// The boom and joints a hole is drilled with, and the boom's solids there ({C}).
@@ -85,7 +87,7 @@ pub struct ScenarioPlan {
     pub lengths_mm: Vec<f64>,
     /// Per hole, its boom and joints, `None` if no boom can drill it from the estimate.
     pub assigned: Vec<Option<Assigned>>,
-    /// The schedule and its conflicts.
+    /// The safe timing and its conflicts.
     pub retimed: Retimed,
     /// Boom-to-boom distance queries actually run (the rest were cleared by the bound).
     pub pair_queries: usize,
@@ -126,6 +128,17 @@ pub fn replan(
     estimated_face: &Face,
     park: &[JointVector; 2],
 ) -> Result<ScenarioPlan, ReplanError> {
+    replan_with(ctx, estimated_pose, estimated_face, park, Pruning::Coarse)
+}
+
+/// [`replan`] with the transit conflicts found with `pruning` (the tests' brute force).
+pub fn replan_with(
+    ctx: &Context,
+    estimated_pose: &Pose,
+    estimated_face: &Face,
+    park: &[JointVector; 2],
+    pruning: Pruning,
+) -> Result<ScenarioPlan, ReplanError> {
     let s = &ctx.rig.planning;
     let nominal = &ctx.nominal;
     let holes = place(ctx.pattern, estimated_face);
@@ -143,17 +156,22 @@ pub fn replan(
         .iter()
         .map(|h| hole_target(ctx, nominal, &model, estimated_pose, h, &alternatives))
         .collect::<Result<Vec<_>, _>>()?;
-    let (conflicts, pair_queries) = scenario_conflicts(&model, nominal, &assigned);
-    let retimed = retime(
-        ctx.rig,
-        &s.timing,
-        nominal,
-        &holes,
-        &lengths_mm,
-        &assigned,
-        park,
-        conflicts,
-    )?;
+    let holes_apart = scenario_conflicts(&model, nominal, &assigned);
+    let pair_queries = holes_apart.queries;
+    let parked = [
+        (park[0], model.pose(Side::Left, &park[0])?),
+        (park[1], model.pose(Side::Right, &park[1])?),
+    ];
+    let inp = RetimeInput {
+        rig: ctx.rig,
+        timing: &s.timing,
+        nominal_orders: &nominal.orders,
+        max_flips: nominal.max_flips,
+        model: &model,
+        step_mm: s.motion_step_mm,
+        pruning,
+    };
+    let retimed = retime(&inp, &holes, &lengths_mm, &assigned, &parked, holes_apart)?;
     Ok(ScenarioPlan {
         holes,
         lengths_mm,

@@ -1,56 +1,174 @@
-//! The schedule of a scenario plan: the nominal plan's sequence re-timed on the scenario's
-//! drill and move times and conflicts, with `plan::sequence::evaluate`, instead of a search.
+//! The timing of a scenario plan: the nominal plan's safe-timeline orders, re-timed on the
+//! scenario's drill and move times and conflicts with the full plan's safe timing
+//! (`plan::sequence::safe::safe_timing`), instead of a search.
 //!
-//! Orders: each boom keeps the nominal order of the holes it still drills; a hole whose
-//! nominal boom lost it, or that the nominal plan left out, goes to the end of the order of
-//! the boom the scenario plan gave it (in hole order). Holes no boom can drill are dropped.
-//! Orientation: a conflict the nominal plan also had keeps its nominal orientation; a new one
-//! is oriented the way the decoder's time merge meets it (`sequence::decode`). If that mix
-//! makes holes wait for each other in a circle, every conflict takes the decoder's
-//! orientation, which is always acyclic.
+//! Orders: each boom keeps the nominal timeline's order (`Planned.timeline.orders`) of the
+//! holes it still drills; a hole whose nominal boom lost it, or that the nominal plan left
+//! out, goes to the end of the order of the boom the scenario plan gave it (in hole order).
+//! Holes no boom can drill are dropped.
 //!
-//! The instance carries only the moves the sequence makes (park to each boom's first hole,
-//! each hole to the next); the others are 0, so its lower bound and gap mean nothing and are
-//! not reported.
+//! Chains and conflicts as in `plan::timeline`: each boom's round is park, transit, stay at
+//! a hole (drill, then wait), …, transit back, park (`plan::sequence::events`); the transit
+//! times are `TimingSettings::move_s` (park → first hole and last hole → park both timed as
+//! `move_s(park, q)`, as the full plan does); no activity of one boom may overlap a
+//! conflicting one of the other. Stay against stay is [`super::conflicts`], transits
+//! [`super::transits`]; parks are not enforced. The conflicts go to the timing in (left
+//! activity, right activity) order, as the timeline gives them, with the nominal plan's
+//! flip limit: at the nominal scenario the scenario plan's chains and conflicts are the full
+//! plan's, and so is its safe makespan (`tests/whatif_plan.rs`).
+//!
+//! A scenario whose orders cannot be timed safely is an outcome
+//! ([`Retimed::timing`] is `Err` with the reason), not an error.
 
-use super::nominal::NominalPlan;
+use super::conflicts::HoleConflicts;
 use super::replan::{Assigned, ReplanError};
+use super::transits::{BoomRound, Pruning, TransitCounts, transit_conflicts};
+use crate::plan::clearance::{ClearanceModel, PosedBoom};
 use crate::plan::collars::PlacedHole;
-use crate::plan::sequence::decode::Decoder;
-use crate::plan::sequence::model::Problem;
-use crate::plan::sequence::{
-    BoomMoves, Conflict, HoleTimes, Instance, Outcome, Schedule, ScheduleError, Sequence,
-    TimingSettings, evaluate,
-};
+use crate::plan::sequence::Conflict;
+use crate::plan::sequence::TimingSettings;
+use crate::plan::sequence::events::{Activity, ActivityConflict, BoomChain};
+use crate::plan::sequence::safe::{SafeInput, SafeOutcome, SafeTimes, safe_timing};
 use crate::rig::{JointVector, Rig, Side};
 
-/// A re-timed schedule.
+/// A re-timed scenario plan.
 #[derive(Debug, Clone)]
 pub struct Retimed {
-    /// The schedule (start and end of every drilled hole, makespan).
-    pub schedule: Schedule,
-    /// The conflicts between the holes the booms were given (all active).
-    pub conflicts: Vec<Conflict>,
-    /// Whether the nominal orientation made a cycle and the decoder's was used.
-    pub reoriented: bool,
+    /// Hole indices in drilling order, per boom (left, right).
+    pub orders: [Vec<usize>; 2],
+    /// The chains that were timed.
+    pub chains: [BoomChain; 2],
+    /// Stay-against-stay conflicts: holes given to the two booms whose configurations come
+    /// closer than the boom-to-boom margin.
+    pub hole_conflicts: Vec<Conflict>,
+    /// Every enforced activity conflict (stays and transits), in (left, right) order.
+    pub conflicts: Vec<ActivityConflict>,
+    /// The transit conflicts by kind.
+    pub transits: TransitCounts,
+    /// The safe times, or why the orders cannot be timed safely.
+    pub timing: Result<SafeTimes, String>,
 }
 
-/// Re-times the nominal sequence for `assigned`.
-#[allow(clippy::too_many_arguments)]
+impl Retimed {
+    /// The safe makespan, s (NaN when the orders cannot be timed safely).
+    pub fn makespan_s(&self) -> f64 {
+        self.timing.as_ref().map_or(f64::NAN, |t| t.makespan_s)
+    }
+}
+
+/// What [`retime`] needs besides the assignment.
+pub struct RetimeInput<'a> {
+    /// The rig (joint speeds per boom).
+    pub rig: &'a Rig,
+    /// Drill and move times.
+    pub timing: &'a TimingSettings,
+    /// The nominal timeline's orders.
+    pub nominal_orders: &'a [Vec<usize>; 2],
+    /// The nominal plan's flip limit.
+    pub max_flips: usize,
+    /// The clearance model (any pose: boom-to-boom queries are in {C}).
+    pub model: &'a ClearanceModel,
+    /// Boom travel between motion samples near a margin, mm.
+    pub step_mm: f64,
+    /// How the transit conflicts are found.
+    pub pruning: Pruning,
+}
+
+/// Re-times the nominal orders for `assigned`, the booms parked at `park`.
 pub fn retime(
-    rig: &Rig,
-    timing: &TimingSettings,
-    nominal: &NominalPlan,
+    inp: &RetimeInput,
     holes: &[PlacedHole],
     lengths_mm: &[f64],
     assigned: &[Option<Assigned>],
-    park: &[JointVector; 2],
-    conflicts: Vec<Conflict>,
+    park: &[(JointVector, PosedBoom); 2],
+    holes_apart: HoleConflicts,
 ) -> Result<Retimed, ReplanError> {
-    let n = holes.len();
-    let side_of = |h: usize| assigned[h].as_ref().map(|a| a.side);
+    let orders = orders(inp.nominal_orders, assigned);
+    let mut chains = Vec::with_capacity(2);
+    for (k, order) in orders.iter().enumerate() {
+        let boom = inp.rig.boom(Side::BOTH[k]);
+        let q: Vec<&JointVector> = order
+            .iter()
+            .filter_map(|&h| assigned[h].as_ref().map(|a| &a.joints))
+            .collect();
+        let drill_s = order
+            .iter()
+            .map(|&h| inp.timing.drill_s(lengths_mm[h]))
+            .collect::<Result<Vec<_>, _>>()?;
+        let m = q.len();
+        let mut transit_s = Vec::with_capacity(m + 1);
+        if m > 0 {
+            let p = &park[k].0;
+            transit_s.push(inp.timing.move_s(boom, p, q[0])?);
+            for w in q.windows(2) {
+                transit_s.push(inp.timing.move_s(boom, w[0], w[1])?);
+            }
+            transit_s.push(inp.timing.move_s(boom, p, q[m - 1])?);
+        }
+        chains.push(BoomChain { drill_s, transit_s });
+    }
+    let [left, right]: [BoomChain; 2] = chains
+        .try_into()
+        .map_err(|_| ReplanError::Internal("two chains".into()))?;
+    let chains = [left, right];
+    let rounds: [BoomRound; 2] = std::array::from_fn(|k| BoomRound {
+        side: Side::BOTH[k],
+        chain: &chains[k],
+        stops: orders[k]
+            .iter()
+            .filter_map(|&h| assigned[h].as_ref().map(|a| (h, &a.joints, &a.posed)))
+            .collect(),
+        park: (&park[k].0, &park[k].1),
+    });
+    let (mut conflicts, transits) =
+        transit_conflicts(inp.model, rounds, &holes_apart, inp.step_mm, inp.pruning)?;
+    let position = |k: usize, h: usize| orders[k].iter().position(|&x| x == h);
+    for c in &holes_apart.conflicts {
+        let (Some(i), Some(j)) = (position(0, c.left), position(1, c.right)) else {
+            return Err(ReplanError::Internal(format!(
+                "conflict of holes {} and {} outside the orders",
+                c.left, c.right
+            )));
+        };
+        conflicts.push(ActivityConflict {
+            left: 2 * i + 2,
+            right: 2 * j + 2,
+        });
+    }
+    conflicts.sort_unstable_by_key(|c| (c.left, c.right));
+    let outcome = safe_timing(&SafeInput {
+        chains: chains.clone(),
+        conflicts: &conflicts,
+        max_flips: inp.max_flips,
+    });
+    let timing = match outcome {
+        SafeOutcome::Timed(t) => Ok(*t),
+        SafeOutcome::Unresolved { conflict, reason } => {
+            let what = conflicts.get(conflict).map_or_else(String::new, |c| {
+                format!(
+                    "left boom {} against right boom {}: ",
+                    activity_name(&chains[0], &orders[0], holes, c.left),
+                    activity_name(&chains[1], &orders[1], holes, c.right)
+                )
+            });
+            Err(format!("no safe timing: {what}{reason}"))
+        }
+    };
+    Ok(Retimed {
+        orders,
+        chains,
+        hole_conflicts: holes_apart.conflicts,
+        conflicts,
+        transits,
+        timing,
+    })
+}
+
+/// The nominal orders kept for the holes each boom still has, the others appended.
+fn orders(nominal: &[Vec<usize>; 2], assigned: &[Option<Assigned>]) -> [Vec<usize>; 2] {
+    let side_of = |h: usize| assigned.get(h).and_then(|a| a.as_ref()).map(|a| a.side);
     let mut orders: [Vec<usize>; 2] = std::array::from_fn(|k| {
-        nominal.sequence.orders[k]
+        nominal[k]
             .iter()
             .copied()
             .filter(|&h| side_of(h) == Some(Side::BOTH[k]))
@@ -64,84 +182,22 @@ pub fn retime(
             }
         }
     }
-    let mut hole_times = Vec::with_capacity(n);
-    for (h, hole) in holes.iter().enumerate() {
-        let drill = timing.drill_s(lengths_mm[h])?;
-        let reasons = match side_of(h) {
-            Some(_) => Vec::new(),
-            None => vec!["no boom can drill it from the estimated pose".to_string()],
-        };
-        hole_times.push(HoleTimes {
-            id: hole.id.clone(),
-            drill_s: std::array::from_fn(|k| (side_of(h) == Some(Side::BOTH[k])).then_some(drill)),
-            reasons,
-        });
+    orders
+}
+
+/// A readable name for activity `j` of a chain.
+fn activity_name(chain: &BoomChain, order: &[usize], holes: &[PlacedHole], j: usize) -> String {
+    let id = |i: usize| {
+        order
+            .get(i)
+            .and_then(|&h| holes.get(h))
+            .map_or_else(|| "?".to_string(), |h| h.id.clone())
+    };
+    match chain.activity(j) {
+        Activity::Park => "at park".to_string(),
+        Activity::Stay(i) => format!("at {}", id(i)),
+        Activity::Transit(0) => format!("moving park -> {}", id(0)),
+        Activity::Transit(i) if i == order.len() => format!("moving {} -> park", id(i - 1)),
+        Activity::Transit(i) => format!("moving {} -> {}", id(i - 1), id(i)),
     }
-    let mut moves = Vec::with_capacity(2);
-    for (k, order) in orders.iter().enumerate() {
-        let boom = rig.boom(Side::BOTH[k]);
-        let q = |h: usize| assigned[h].as_ref().map(|a| a.joints);
-        let mut park_s = vec![0.0; n];
-        let mut between_s = vec![vec![0.0; n]; n];
-        let mut prev: Option<(usize, JointVector)> = None;
-        for &h in order {
-            let Some(qh) = q(h) else { continue };
-            match prev {
-                None => park_s[h] = timing.move_s(boom, &park[k], &qh)?,
-                Some((p, qp)) => between_s[p][h] = timing.move_s(boom, &qp, &qh)?,
-            }
-            prev = Some((h, qh));
-        }
-        moves.push(BoomMoves { park_s, between_s });
-    }
-    let [left, right]: [BoomMoves; 2] = moves
-        .try_into()
-        .map_err(|_| ScheduleError::Internal("two booms".into()))?;
-    let instance = Instance {
-        holes: hole_times,
-        moves: [left, right],
-        conflicts,
-    };
-    let problem = Problem::new(&instance).map_err(ScheduleError::from)?;
-    let mut decoder = Decoder::new(n);
-    decoder.run(&problem, &orders);
-    let decoded = decoder.left_first(&problem);
-    let mixed = instance
-        .conflicts
-        .iter()
-        .zip(&decoded)
-        .map(|(c, &d)| {
-            nominal
-                .left_first
-                .get(&(c.left, c.right))
-                .copied()
-                .unwrap_or(d)
-        })
-        .collect();
-    let mut sequence = Sequence {
-        orders,
-        left_first: mixed,
-    };
-    let mut reoriented = false;
-    let schedule = match evaluate(&instance, &sequence, false)? {
-        Outcome::Scheduled(s) => *s,
-        Outcome::Infeasible { .. } => {
-            reoriented = true;
-            sequence.left_first = decoded;
-            match evaluate(&instance, &sequence, false)? {
-                Outcome::Scheduled(s) => *s,
-                Outcome::Infeasible { reason, .. } => {
-                    return Err(ScheduleError::Internal(format!(
-                        "the decoder's orientation has a cycle (a bug): {reason}"
-                    ))
-                    .into());
-                }
-            }
-        }
-    };
-    Ok(Retimed {
-        schedule,
-        conflicts: instance.conflicts,
-        reoriented,
-    })
 }

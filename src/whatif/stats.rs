@@ -67,12 +67,16 @@ pub struct MethodSummary {
     pub unreachable_mean: f64,
     /// Mean number of drilled holes per located scenario too close to rock or carriage.
     pub clearance_violations_mean: f64,
-    /// Scenario plans' makespans, s (located and planned scenarios).
+    /// Scenario plans' safe makespans, s (located, planned and safely timed scenarios).
     pub makespan_s: Spread,
-    /// Their change from the nominal plan's makespan, s.
+    /// Their change from the nominal plan's safe makespan, s.
     pub makespan_change_s: Spread,
-    /// Mean boom-to-boom conflicts per planned scenario.
+    /// Mean boom-to-boom conflicts (stay against stay) per planned scenario.
     pub conflicts_mean: f64,
+    /// Mean transit conflicts (a move against a stay or a move) per planned scenario.
+    pub transit_conflicts_mean: f64,
+    /// Planned scenarios whose orders could not be timed safely.
+    pub timing_unresolved: usize,
     /// Mean boom-to-boom violations per planned scenario (pairs drilled at the same time).
     pub boom_violations_mean: f64,
     /// Located scenarios the scenario plan failed on.
@@ -91,6 +95,7 @@ pub fn summarise(outcomes: &[ScenarioOutcome], methods: &[WhatifMethod]) -> Vec<
             let (mut failed, mut unreachable, mut violations) = (0, 0usize, 0usize);
             let (mut makespan, mut change) = (Vec::new(), Vec::new());
             let (mut conflicts, mut boom_violations, mut plan_failed) = (0usize, 0usize, 0);
+            let (mut transit_conflicts, mut timing_unresolved, mut planned) = (0usize, 0, 0usize);
             for o in outcomes {
                 let Ok(ms) = &o.methods else {
                     continue;
@@ -108,9 +113,15 @@ pub fn summarise(outcomes: &[ScenarioOutcome], methods: &[WhatifMethod]) -> Vec<
                 if m.plan_error.is_some() {
                     plan_failed += 1;
                 } else {
-                    makespan.push(m.makespan_s);
-                    change.push(m.makespan_change_s);
+                    planned += 1;
+                    if m.timing_error.is_some() {
+                        timing_unresolved += 1;
+                    } else {
+                        makespan.push(m.makespan_s);
+                        change.push(m.makespan_change_s);
+                    }
                     conflicts += m.conflicts;
+                    transit_conflicts += m.transit_conflicts;
                     boom_violations += m.boom_violations;
                 }
                 for hole in m.holes.iter().filter(|x| x.boom.is_some()) {
@@ -137,8 +148,10 @@ pub fn summarise(outcomes: &[ScenarioOutcome], methods: &[WhatifMethod]) -> Vec<
                 clearance_violations_mean: violations as f64 / e.len().max(1) as f64,
                 makespan_s: spread(&makespan),
                 makespan_change_s: spread(&change),
-                conflicts_mean: conflicts as f64 / makespan.len().max(1) as f64,
-                boom_violations_mean: boom_violations as f64 / makespan.len().max(1) as f64,
+                conflicts_mean: conflicts as f64 / planned.max(1) as f64,
+                transit_conflicts_mean: transit_conflicts as f64 / planned.max(1) as f64,
+                timing_unresolved,
+                boom_violations_mean: boom_violations as f64 / planned.max(1) as f64,
                 plan_failed,
             }
         })
