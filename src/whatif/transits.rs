@@ -14,57 +14,66 @@
 //! [`super::conflicts`].
 //!
 //! **Certificates** ([`Pruning::Coarse`]; [`Pruning::None`] applies the definition to every
-//! pair, the brute force the tests compare with). M is the move's
-//! [`MotionBound::travel_mm`]: no point of the solids moves more than M·|t − t'| between
-//! q(t) and q(t'). The *grid* of a move is its configurations at t_i = i/n, n = ⌈M / 100 mm⌉.
+//! pair, the brute force the tests compare with). Two bounds on how far a point p of the
+//! moving boom's solids strays over a piece [t_a, t_b] of the move, Δt = t_b − t_a:
 //!
-//! 1. *Sweep boxes.* On [t_i, t_{i+1}] every point is within M/(2n) of where it is at a grid
-//!    configuration, so the union of the grid's exact boxes grown by M/(2n) holds the sweep,
-//!    solid by solid. The fine boxes are unions of exact boxes of configurations on the move
-//!    (each inside the sweep's box) grown by step/2, so they lie inside the grid union grown
-//!    by M/(2n) + step/2 (+ 1e-6 mm against rounding), the *coarse boxes*; n = 1 (the two ends) gives the *one-piece*
-//!    boxes, free since the ends' solids are known. A box inside another is no nearer to
-//!    anything, so coarse boxes apart imply fine boxes apart: **no conflict**.
+//! - *first order*: |p(t) − p(t')| ≤ M |t − t'|, M the move's [`MotionBound::travel_mm`], so
+//!   p(t) is within M Δt/2 of p(t_a) or p(t_b);
+//! - *second order*: along a straight joint move p'' = Σ_ij ∂²p/∂q_i∂q_j Δq_i Δq_j. For
+//!   revolute joints i ≤ j, ∂²p/∂q_i∂q_j = ω_i × (ω_j × (p − o_j)) (everything beyond joint i
+//!   turns rigidly about its axis), of norm at most R_j, the reach of joint j
+//!   (`MotionBound::reach_mm`: the farthest any point beyond j is from its axis); for a
+//!   revolute i before a prismatic j it is ω_i × z_j, norm ≤ 1; a prismatic joint before
+//!   any joint translates what follows, which changes no derivative, so 0. Hence |p''| ≤ A =
+//!   Σ_ij C_ij |Δq_i||Δq_j| with C_ij = R_max(i,j), 1 or 0, and p(t) is within A Δt²/8 of the
+//!   chord (1 − s) p(t_a) + s p(t_b) (linear interpolation error). Each solid is the convex
+//!   hull of points fixed to links (a capsule: of two frame origins, plus a ball), so the
+//!   chord points lie in the hull of the solid at t_a and at t_b, and so in the union of its
+//!   two boxes.
+//!
+//! Either way the solid over the piece lies in the union of its boxes at t_a and t_b grown by
+//! the *deviation* min(M Δt/2, A Δt²/8). The gap between boxes is a lower bound on the
+//! distance of what they hold. Then, for a pair:
+//!
+//! 1. *Sweep boxes apart.* The fine boxes are unions of exact boxes of configurations on
+//!    the move (each inside the sweep's box) grown by step/2, so they lie inside the union
+//!    of a grid's boxes (2^g pieces) grown by the pieces' deviation + step/2 (+ 1e-6 mm
+//!    against rounding): the *coarse boxes*, with g = 0 the *one-piece* boxes, free since
+//!    the ends' solids are known. A box inside another is no nearer to anything, so coarse
+//!    boxes apart imply fine boxes apart: **no conflict**.
 //! 2. *Fine boxes touch.* The fine boxes hold the whole sweep (`plan::clearance::sweep`), so
 //!    they contain every grid configuration's exact boxes and their union U. If U of one
 //!    transit comes within a solid pair's margin (less 1e-6 mm) of U of the other, their
 //!    fine boxes are not apart: a transit-transit **conflict**.
-//! 3. *An end breaks the margin.* `motion_vs_boom` measures both ends of the move, and a
-//!    measured slack below 0 makes it report the move unclear; the fine boxes hold the ends'
-//!    solids, so they are not apart either. An end whose slack against the stay is below
-//!    −1e-6 mm (measured already by [`super::conflicts`] for a hole, or here for the park)
-//!    is a transit-stay **conflict**.
+//! 3. *A configuration breaks the margin.* `motion_vs_boom` measures both ends, and its
+//!    lower bound on the slack over the move is a guarantee, so a configuration on the move
+//!    with a measured slack below −1e-6 mm makes it report the move unclear; the fine boxes
+//!    hold that configuration's solids, so they are not apart either: a transit-stay
+//!    **conflict**. The ends' slacks are [`super::conflicts`]'s (measured when only a bound
+//!    is known) or, for the park, measured here; inside the move see 4.
 //! 4. *Far all along.* If the slack is at least step + 1e-6 mm everywhere on the move,
 //!    `motion_vs_boom` reports it clear: each of its samples then has slack s ≥ step, so its
 //!    next sample is max(step, s)/M ≤ s/M further, and its bound between them,
-//!    (s + s' − M Δt)/2, is at least s'/2 ≥ 0. The gap between two boxes is a lower bound on
-//!    the distance of what they hold, so with g_i the least over solid pairs of (gap − margin)
-//!    between grid configuration i's exact boxes and the stay's, the slack on [t_i, t_{i+1}]
-//!    is at least (g_i + g_{i+1} − M/n)/2; when that and every g_i clear step + 1e-6 mm:
-//!    **no conflict**.
+//!    (s + s' − M Δt)/2, is at least s'/2 ≥ 0. The move is bisected at dyadic t (solids
+//!    cached per move, shared by every stay it meets); a piece is cleared when the better of
+//!    (s_a + s_b − M Δt)/2 (its ends' slacks s_a, s_b, Lipschitz) and the box slack of its
+//!    grown end boxes against the stay's boxes is at least step + 1e-6 mm: **no conflict**
+//!    once every piece is. A measured slack below −1e-6 mm on the way is 3.
 //!
-//! Only what none of these decides goes to the definition (fine boxes, then the motion
+//! Only what none of these decides (a move that passes within about step of the stay, or
+//! pieces too short to split further) goes to the definition (fine boxes, then the motion
 //! check). `tests/whatif_plan.rs` compares with the brute force.
 
 use std::cell::RefCell;
 
 use super::conflicts::HoleConflicts;
-use crate::plan::clearance::{BoomBoxes, ClearanceError, ClearanceModel, MotionBound, PosedBoom};
+use super::moving::{MAX_LEVEL, Move, deviation_mm, grown, t_piece, union};
+use crate::plan::clearance::{BoomBoxes, ClearanceError, ClearanceModel, PosedBoom};
 use crate::plan::sequence::events::{Activity, ActivityConflict, BoomChain};
 use crate::rig::{JointVector, Side};
 
-/// Boom travel between grid configurations, mm.
-const GRID_MM: f64 = 100.0;
-
-/// Deepest bisection level (pieces of 1/2^MAX_LEVEL of the move).
-const MAX_LEVEL: u32 = 12;
-
-fn t_of(k: u64) -> f64 {
-    k as f64 / (1u64 << MAX_LEVEL) as f64
-}
-
 /// Slack or gap tolerance of the certificates, mm.
-const TOL_MM: f64 = 1e-6;
+pub(super) const TOL_MM: f64 = 1e-6;
 
 /// Whether to decide pairs with the certificates before the definition.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -105,30 +114,6 @@ enum Place<'a> {
     Park,
     Stay(Option<usize>, &'a PosedBoom, BoomBoxes),
     Transit(Box<Move<'a>>),
-}
-
-/// A transit: its ends, travel bound and the boxes computed so far.
-struct Move<'a> {
-    side: Side,
-    from: JointVector,
-    to: JointVector,
-    /// Hole index and solids of each end (`None`: park).
-    ends: [(Option<usize>, &'a PosedBoom); 2],
-    travel_mm: f64,
-    one_piece: BoomBoxes,
-    grid: Option<Grid>,
-    fine: Option<BoomBoxes>,
-    /// Solids at dyadic t = k / 2^MAX_LEVEL, by k.
-    dyadic: std::collections::HashMap<u64, PosedBoom>,
-}
-
-/// A move's grid: exact boxes per configuration, their union, and the coarse boxes.
-struct Grid {
-    exact: Vec<BoomBoxes>,
-    union: BoomBoxes,
-    coarse: BoomBoxes,
-    /// M/n, mm.
-    piece_mm: f64,
 }
 
 /// Every transit conflict of the two rounds, in (left activity, right activity) order.
@@ -186,7 +171,6 @@ fn places<'a>(
     round: &BoomRound<'a>,
     step_mm: f64,
 ) -> Result<Vec<Place<'a>>, ClearanceError> {
-    let bound = bound_of(model, round.side);
     let m = round.stops.len();
     let park = (None, round.park.0, round.park.1);
     let at = |i: usize| {
@@ -202,22 +186,9 @@ fn places<'a>(
                 Place::Stay(h, p, BoomBoxes::of(p))
             }
             Activity::Transit(i) => {
-                let (hf, from, pf) = if i == 0 { park } else { at(i - 1) };
-                let (ht, to, pt) = if i == m { park } else { at(i) };
-                let travel_mm = bound.travel_mm(from, to);
-                let ends = union(&BoomBoxes::of(pf), &BoomBoxes::of(pt));
-                let by = travel_mm / 2.0 + fine_growth(travel_mm, step_mm) + TOL_MM;
-                Place::Transit(Box::new(Move {
-                    side: round.side,
-                    from: *from,
-                    to: *to,
-                    ends: [(hf, pf), (ht, pt)],
-                    travel_mm,
-                    one_piece: grown(&ends, by),
-                    grid: None,
-                    fine: None,
-                    dyadic: std::collections::HashMap::new(),
-                }))
+                let from = if i == 0 { park } else { at(i - 1) };
+                let to = if i == m { park } else { at(i) };
+                Place::Transit(Box::new(Move::new(model, round.side, from, to, step_mm)))
             }
         });
     }
@@ -258,10 +229,10 @@ impl Ctx<'_> {
                 return Ok(true);
             }
             let g = t.grid(model, self.step_mm)?;
-            if model.boxes_apart(&g.coarse, boxes) || self.far_all_along(g, boxes) {
+            if model.boxes_apart(&g.coarse, boxes) {
                 return Ok(false);
             }
-            if let Some(c) = self.bisect(t, p, s0, s1)? {
+            if let Some(c) = self.bisect(t, p, boxes, s0, s1)? {
                 return Ok(c);
             }
         }
@@ -335,24 +306,44 @@ impl Ctx<'_> {
         }
     }
 
-    /// Certificates 3 and 4 inside the move: bisects [0, 1] at dyadic t, measuring the exact
-    /// slack against the stay there (solids cached per move), until a slack below −1e-6 mm
-    /// (`Some(true)`), every piece's bound at least step + 1e-6 mm (`Some(false)`), or a
-    /// piece too short to split (`None`: undecided).
+    /// Certificates 3 and 4 inside the move: bisects [0, 1] at dyadic t (solids and boxes
+    /// cached per move), measuring the exact slack against the stay there, until a slack
+    /// below −1e-6 mm (`Some(true)`), every piece's lower bound at least step + 1e-6 mm
+    /// (`Some(false)`), or a piece too short to split (`None`: undecided). A piece's bound is
+    /// the better of the Lipschitz one from its ends' slacks and the box slack of its sweep
+    /// boxes (the ends' boxes grown by the piece's deviation, module docs).
     fn bisect(
         &self,
         t: &mut Move,
         other: &PosedBoom,
+        other_boxes: &BoomBoxes,
         s0: f64,
         s1: f64,
     ) -> Result<Option<bool>, ClearanceError> {
         let need = self.step_mm + TOL_MM;
-        let least_mm = self.step_mm / 2.0;
+        let least_mm = 4.0 * self.step_mm;
+        let full = 1u64 << MAX_LEVEL;
         // (level, index, slack at start, slack at end): the piece [i, i+1] / 2^level.
         let mut stack = vec![(0u32, 0u64, s0, s1)];
         while let Some((level, i, sa, sb)) = stack.pop() {
-            let len = t.travel_mm / (1u64 << level) as f64;
+            let dt = t_piece(level);
+            let len = t.travel_mm * dt;
             if 0.5 * (sa + sb - len) >= need {
+                continue;
+            }
+            let (ka, kb) = (i << (MAX_LEVEL - level), (i + 1) << (MAX_LEVEL - level));
+            let ba = if ka == 0 {
+                t.end_boxes[0]
+            } else {
+                t.at_key(self.model, ka)?.1
+            };
+            let bb = if kb == full {
+                t.end_boxes[1]
+            } else {
+                t.at_key(self.model, kb)?.1
+            };
+            let dev = deviation_mm(t.travel_mm, t.accel_mm, dt);
+            if self.box_slack_mm(&grown(&union(&ba, &bb), dev), other_boxes) >= need {
                 continue;
             }
             if len <= least_mm || level >= MAX_LEVEL {
@@ -360,7 +351,7 @@ impl Ctx<'_> {
             }
             let (l2, mid) = (level + 1, 2 * i + 1);
             let left = t.side == Side::Left;
-            let posed = t.at(self.model, l2, mid)?;
+            let posed = &t.at_key(self.model, mid << (MAX_LEVEL - l2))?.0;
             let sm = if left {
                 self.model.boom_to_boom(posed, other).slack_mm()
             } else {
@@ -373,16 +364,6 @@ impl Ctx<'_> {
             stack.push((l2, 2 * i, sa, sm));
         }
         Ok(Some(false))
-    }
-
-    /// Certificate 4 of the module docs.
-    fn far_all_along(&self, g: &Grid, stay: &BoomBoxes) -> bool {
-        let need = self.step_mm + TOL_MM;
-        let slack: Vec<f64> = g.exact.iter().map(|b| self.box_slack_mm(b, stay)).collect();
-        slack.iter().all(|&s| s >= need)
-            && slack
-                .windows(2)
-                .all(|w| 0.5 * (w[0] + w[1] - g.piece_mm) >= need)
     }
 
     /// min over solid pairs of (box gap − that pair's margin), mm.
@@ -406,96 +387,5 @@ impl Ctx<'_> {
     /// (so `boxes_apart` of anything holding them is false).
     fn touching(&self, a: &BoomBoxes, b: &BoomBoxes) -> bool {
         self.box_slack_mm(a, b) < -TOL_MM
-    }
-}
-
-impl Move<'_> {
-    /// The solids at t = index / 2^level (computed once).
-    fn at(
-        &mut self,
-        model: &ClearanceModel,
-        level: u32,
-        index: u64,
-    ) -> Result<&PosedBoom, ClearanceError> {
-        let k = index << (MAX_LEVEL - level);
-        if !self.dyadic.contains_key(&k) {
-            let t = k as f64 / (1u64 << MAX_LEVEL) as f64;
-            let q: JointVector =
-                std::array::from_fn(|j| self.from[j] + t * (self.to[j] - self.from[j]));
-            self.dyadic.insert(k, model.pose(self.side, &q)?);
-        }
-        self.dyadic.get(&k).ok_or(ClearanceError::Step(t_of(k)))
-    }
-
-    /// The grid (computed once).
-    fn grid(&mut self, model: &ClearanceModel, step_mm: f64) -> Result<&Grid, ClearanceError> {
-        if self.grid.is_none() {
-            let n = (self.travel_mm / GRID_MM).ceil().max(1.0) as usize;
-            let mut exact = Vec::with_capacity(n + 1);
-            exact.push(BoomBoxes::of(self.ends[0].1));
-            for i in 1..n {
-                let t = i as f64 / n as f64;
-                let q: JointVector =
-                    std::array::from_fn(|j| self.from[j] + t * (self.to[j] - self.from[j]));
-                exact.push(BoomBoxes::of(&model.pose(self.side, &q)?));
-            }
-            exact.push(BoomBoxes::of(self.ends[1].1));
-            let mut all = exact[0];
-            for b in &exact[1..] {
-                all = union(&all, b);
-            }
-            let piece_mm = self.travel_mm / n as f64;
-            self.grid = Some(Grid {
-                coarse: grown(
-                    &all,
-                    piece_mm / 2.0 + fine_growth(self.travel_mm, step_mm) + TOL_MM,
-                ),
-                union: all,
-                exact,
-                piece_mm,
-            });
-        }
-        self.grid.as_ref().ok_or(ClearanceError::Step(step_mm))
-    }
-
-    /// The definition's boxes, `ClearanceModel::swept_boxes` (computed once).
-    fn fine(
-        &mut self,
-        model: &ClearanceModel,
-        step_mm: f64,
-        counts: &mut TransitCounts,
-    ) -> Result<&BoomBoxes, ClearanceError> {
-        if self.fine.is_none() {
-            counts.fine_boxes += 1;
-            self.fine = Some(model.swept_boxes(self.side, &self.from, &self.to, step_mm)?);
-        }
-        self.fine.as_ref().ok_or(ClearanceError::Step(step_mm))
-    }
-}
-
-/// The motion bound of the `side` boom.
-fn bound_of(model: &ClearanceModel, side: Side) -> &MotionBound {
-    match side {
-        Side::Left => &model.bound_left,
-        Side::Right => &model.bound_right,
-    }
-}
-
-/// What the fine boxes add to the sweep's box: step/2 on a move, nothing when still.
-fn fine_growth(travel_mm: f64, step_mm: f64) -> f64 {
-    if travel_mm > 0.0 { step_mm / 2.0 } else { 0.0 }
-}
-
-fn union(a: &BoomBoxes, b: &BoomBoxes) -> BoomBoxes {
-    BoomBoxes {
-        side: a.side,
-        boxes: std::array::from_fn(|i| a.boxes[i].union(&b.boxes[i])),
-    }
-}
-
-fn grown(a: &BoomBoxes, by_mm: f64) -> BoomBoxes {
-    BoomBoxes {
-        side: a.side,
-        boxes: a.boxes.map(|b| b.inflated(by_mm)),
     }
 }

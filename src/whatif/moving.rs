@@ -1,0 +1,206 @@
+//! A transit as [`super::transits`] tests it: the straight joint-space move of one boom, its
+//! travel bound M and acceleration bound A, and the boxes and solids computed for it so far
+//! (each once, shared by every stay and move it is tested against). The bounds and why they
+//! hold are in [`super::transits`]'s module docs.
+
+use std::collections::HashMap;
+use std::collections::hash_map::Entry;
+
+use super::transits::{TOL_MM, TransitCounts};
+use crate::plan::clearance::{BoomBoxes, ClearanceError, ClearanceModel, MotionBound, PosedBoom};
+use crate::rig::{JointVector, Side};
+
+/// Deviation of the grid's pieces from their ends' boxes at most, mm.
+pub(super) const GRID_MM: f64 = 50.0;
+
+/// Grid levels at most (2^GRID_LEVELS pieces).
+pub(super) const GRID_LEVELS: u32 = 6;
+
+/// Deepest bisection level (pieces of 1/2^MAX_LEVEL of the move).
+pub(super) const MAX_LEVEL: u32 = 12;
+
+pub(super) fn t_of(k: u64) -> f64 {
+    k as f64 / (1u64 << MAX_LEVEL) as f64
+}
+
+/// A transit: its ends, travel bound and the boxes computed so far.
+pub(super) struct Move<'a> {
+    pub(super) side: Side,
+    pub(super) from: JointVector,
+    pub(super) to: JointVector,
+    /// Hole index and solids of each end (`None`: park).
+    pub(super) ends: [(Option<usize>, &'a PosedBoom); 2],
+    /// The ends' exact boxes.
+    pub(super) end_boxes: [BoomBoxes; 2],
+    /// M, mm.
+    pub(super) travel_mm: f64,
+    /// A, the bound on any point's acceleration |d²p/dt²|, mm.
+    pub(super) accel_mm: f64,
+    /// The one-piece coarse boxes.
+    pub(super) one_piece: BoomBoxes,
+    grid: Option<Grid>,
+    fine: Option<BoomBoxes>,
+    /// Solids and exact boxes at dyadic t = k / 2^MAX_LEVEL, by k.
+    dyadic: HashMap<u64, (PosedBoom, BoomBoxes)>,
+}
+
+/// A move's grid: the union of its configurations' exact boxes, and the coarse boxes.
+pub(super) struct Grid {
+    /// The union of the grid configurations' exact boxes.
+    pub(super) union: BoomBoxes,
+    /// The coarse boxes.
+    pub(super) coarse: BoomBoxes,
+}
+
+impl<'a> Move<'a> {
+    /// The `side` boom's move from `from` (hole or park, with its solids) to `to`.
+    pub(super) fn new(
+        model: &ClearanceModel,
+        side: Side,
+        from: (Option<usize>, &JointVector, &'a PosedBoom),
+        to: (Option<usize>, &JointVector, &'a PosedBoom),
+        step_mm: f64,
+    ) -> Move<'a> {
+        let travel_mm = bound_of(model, side).travel_mm(from.1, to.1);
+        let accel_mm = accel_mm(model, side, from.1, to.1);
+        let end_boxes = [BoomBoxes::of(from.2), BoomBoxes::of(to.2)];
+        let by = deviation_mm(travel_mm, accel_mm, 1.0) + fine_growth(travel_mm, step_mm) + TOL_MM;
+        Move {
+            side,
+            from: *from.1,
+            to: *to.1,
+            ends: [(from.0, from.2), (to.0, to.2)],
+            one_piece: grown(&union(&end_boxes[0], &end_boxes[1]), by),
+            end_boxes,
+            travel_mm,
+            accel_mm,
+            grid: None,
+            fine: None,
+            dyadic: HashMap::new(),
+        }
+    }
+
+    /// The solids and exact boxes at t = k / 2^MAX_LEVEL (computed once).
+    pub(super) fn at_key(
+        &mut self,
+        model: &ClearanceModel,
+        k: u64,
+    ) -> Result<&(PosedBoom, BoomBoxes), ClearanceError> {
+        if let Entry::Vacant(e) = self.dyadic.entry(k) {
+            let t = t_of(k);
+            let q: JointVector =
+                std::array::from_fn(|j| self.from[j] + t * (self.to[j] - self.from[j]));
+            let posed = model.pose(self.side, &q)?;
+            let boxes = BoomBoxes::of(&posed);
+            e.insert((posed, boxes));
+        }
+        self.dyadic.get(&k).ok_or(ClearanceError::Step(t_of(k)))
+    }
+
+    /// The grid (computed once): 2^g pieces, g the least level whose pieces deviate at most
+    /// [`GRID_MM`] from their ends' boxes (at most [`GRID_LEVELS`]).
+    pub(super) fn grid(
+        &mut self,
+        model: &ClearanceModel,
+        step_mm: f64,
+    ) -> Result<&Grid, ClearanceError> {
+        if self.grid.is_none() {
+            let mut g = 0;
+            while g < GRID_LEVELS
+                && deviation_mm(self.travel_mm, self.accel_mm, t_piece(g)) > GRID_MM
+            {
+                g += 1;
+            }
+            let n = 1u64 << g;
+            let mut all = union(&self.end_boxes[0], &self.end_boxes[1]);
+            for i in 1..n {
+                let b = self.at_key(model, i << (MAX_LEVEL - g))?.1;
+                all = union(&all, &b);
+            }
+            let dev = deviation_mm(self.travel_mm, self.accel_mm, t_piece(g));
+            self.grid = Some(Grid {
+                coarse: grown(&all, dev + fine_growth(self.travel_mm, step_mm) + TOL_MM),
+                union: all,
+            });
+        }
+        self.grid.as_ref().ok_or(ClearanceError::Step(step_mm))
+    }
+
+    /// The definition's boxes, `ClearanceModel::swept_boxes` (computed once).
+    pub(super) fn fine(
+        &mut self,
+        model: &ClearanceModel,
+        step_mm: f64,
+        counts: &mut TransitCounts,
+    ) -> Result<&BoomBoxes, ClearanceError> {
+        if self.fine.is_none() {
+            counts.fine_boxes += 1;
+            self.fine = Some(model.swept_boxes(self.side, &self.from, &self.to, step_mm)?);
+        }
+        self.fine.as_ref().ok_or(ClearanceError::Step(step_mm))
+    }
+}
+
+/// 1/2^g.
+pub(super) fn t_piece(g: u32) -> f64 {
+    1.0 / (1u64 << g) as f64
+}
+
+/// How far a point of the solids can be, over a piece of `dt` of the move, from the boxes
+/// of the piece's ends: min(M·dt/2, A·dt²/8), mm (module docs).
+pub(super) fn deviation_mm(travel_mm: f64, accel_mm: f64, dt: f64) -> f64 {
+    (travel_mm * dt / 2.0).min(accel_mm * dt * dt / 8.0)
+}
+
+/// A: a bound on |d²p/dt²| for every point p of the `side` boom's solids along the straight
+/// move `from` → `to`, t ∈ [0, 1], mm: Σ_ij C_ij |Δq_i| |Δq_j| with C_ij = R_max(i,j) for
+/// two revolute joints, 1 for a revolute joint before a prismatic one, 0 otherwise (module
+/// docs).
+fn accel_mm(model: &ClearanceModel, side: Side, from: &JointVector, to: &JointVector) -> f64 {
+    let (boom, bound) = match side {
+        Side::Left => (&model.left, &model.bound_left),
+        Side::Right => (&model.right, &model.bound_right),
+    };
+    let revolute = |k: usize| boom.joints[k].kind.is_revolute();
+    let d: JointVector = std::array::from_fn(|k| (to[k] - from[k]).abs());
+    let mut a = 0.0;
+    for i in 0..d.len() {
+        for j in 0..d.len() {
+            let (early, late) = (i.min(j), i.max(j));
+            let c = match (revolute(early), revolute(late)) {
+                (true, true) => bound.reach_mm[late],
+                (true, false) => 1.0,
+                _ => 0.0,
+            };
+            a += c * d[i] * d[j];
+        }
+    }
+    a
+}
+
+/// The motion bound of the `side` boom.
+fn bound_of(model: &ClearanceModel, side: Side) -> &MotionBound {
+    match side {
+        Side::Left => &model.bound_left,
+        Side::Right => &model.bound_right,
+    }
+}
+
+/// What the fine boxes add to the sweep's box: step/2 on a move, nothing when still.
+fn fine_growth(travel_mm: f64, step_mm: f64) -> f64 {
+    if travel_mm > 0.0 { step_mm / 2.0 } else { 0.0 }
+}
+
+pub(super) fn union(a: &BoomBoxes, b: &BoomBoxes) -> BoomBoxes {
+    BoomBoxes {
+        side: a.side,
+        boxes: std::array::from_fn(|i| a.boxes[i].union(&b.boxes[i])),
+    }
+}
+
+pub(super) fn grown(a: &BoomBoxes, by_mm: f64) -> BoomBoxes {
+    BoomBoxes {
+        side: a.side,
+        boxes: a.boxes.map(|b| b.inflated(by_mm)),
+    }
+}
