@@ -10,11 +10,11 @@ use super::transits::{TOL_MM, TransitCounts};
 use crate::plan::clearance::{BoomBoxes, ClearanceError, ClearanceModel, MotionBound, PosedBoom};
 use crate::rig::{JointVector, Side};
 
-/// Deviation of the grid's pieces from their ends' boxes at most, mm.
-pub(super) const GRID_MM: f64 = 50.0;
+/// Deviation of the two grids' pieces from their ends' boxes at most, mm.
+pub(super) const GRID_MM: [f64; 2] = [50.0, 5.0];
 
 /// Grid levels at most (2^GRID_LEVELS pieces).
-pub(super) const GRID_LEVELS: u32 = 6;
+pub(super) const GRID_LEVELS: u32 = 7;
 
 /// Deepest bisection level (pieces of 1/2^MAX_LEVEL of the move).
 pub(super) const MAX_LEVEL: u32 = 12;
@@ -38,7 +38,7 @@ pub(super) struct Move<'a> {
     pub(super) accel_mm: f64,
     /// The one-piece coarse boxes.
     pub(super) one_piece: BoomBoxes,
-    grid: Option<Grid>,
+    grids: [Option<Grid>; 2],
     fine: Option<BoomBoxes>,
     /// Solids and exact boxes at dyadic t = k / 2^MAX_LEVEL, by k.
     dyadic: HashMap<u64, (PosedBoom, BoomBoxes)>,
@@ -74,9 +74,20 @@ impl<'a> Move<'a> {
             end_boxes,
             travel_mm,
             accel_mm,
-            grid: None,
+            grids: [None, None],
             fine: None,
             dyadic: HashMap::new(),
+        }
+    }
+
+    /// The solids at t = k / 2^MAX_LEVEL, if computed (the ends always are).
+    pub(super) fn posed(&self, k: u64) -> Option<&PosedBoom> {
+        if k == 0 {
+            Some(self.ends[0].1)
+        } else if k == 1 << MAX_LEVEL {
+            Some(self.ends[1].1)
+        } else {
+            self.dyadic.get(&k).map(|(p, _)| p)
         }
     }
 
@@ -97,17 +108,19 @@ impl<'a> Move<'a> {
         self.dyadic.get(&k).ok_or(ClearanceError::Step(t_of(k)))
     }
 
-    /// The grid (computed once): 2^g pieces, g the least level whose pieces deviate at most
-    /// [`GRID_MM`] from their ends' boxes (at most [`GRID_LEVELS`]).
+    /// Grid `level` (0 or 1, computed once): 2^g pieces, g the least whose pieces deviate at
+    /// most [`GRID_MM`]`[level]` from their ends' boxes (at most [`GRID_LEVELS`]).
     pub(super) fn grid(
         &mut self,
         model: &ClearanceModel,
         step_mm: f64,
+        level: usize,
     ) -> Result<&Grid, ClearanceError> {
-        if self.grid.is_none() {
+        let level = level.min(1);
+        if self.grids[level].is_none() {
             let mut g = 0;
             while g < GRID_LEVELS
-                && deviation_mm(self.travel_mm, self.accel_mm, t_piece(g)) > GRID_MM
+                && deviation_mm(self.travel_mm, self.accel_mm, t_piece(g)) > GRID_MM[level]
             {
                 g += 1;
             }
@@ -118,12 +131,14 @@ impl<'a> Move<'a> {
                 all = union(&all, &b);
             }
             let dev = deviation_mm(self.travel_mm, self.accel_mm, t_piece(g));
-            self.grid = Some(Grid {
+            self.grids[level] = Some(Grid {
                 coarse: grown(&all, dev + fine_growth(self.travel_mm, step_mm) + TOL_MM),
                 union: all,
             });
         }
-        self.grid.as_ref().ok_or(ClearanceError::Step(step_mm))
+        self.grids[level]
+            .as_ref()
+            .ok_or(ClearanceError::Step(step_mm))
     }
 
     /// The definition's boxes, `ClearanceModel::swept_boxes` (computed once).

@@ -65,12 +65,21 @@
 //! check). `tests/whatif_plan.rs` compares with the brute force.
 
 use std::cell::RefCell;
+use std::collections::HashMap;
 
 use super::conflicts::HoleConflicts;
-use super::moving::{MAX_LEVEL, Move, deviation_mm, grown, t_piece, union};
+use super::moving::{MAX_LEVEL, Move, deviation_mm, t_piece};
 use crate::plan::clearance::{BoomBoxes, ClearanceError, ClearanceModel, PosedBoom};
 use crate::plan::sequence::events::{Activity, ActivityConflict, BoomChain};
 use crate::rig::{JointVector, Side};
+
+/// The most any core vertex of solid `solid` moved from `a` to `b` (one boom at two
+/// configurations), mm.
+fn vertex_shift_mm(a: &PosedBoom, b: &PosedBoom, solid: usize) -> f64 {
+    let (va, n) = a.solids()[solid].core_vertices();
+    let (vb, _) = b.solids()[solid].core_vertices();
+    (0..n).map(|k| (vb[k] - va[k]).length()).fold(0.0, f64::max)
+}
 
 /// Slack or gap tolerance of the certificates, mm.
 pub(super) const TOL_MM: f64 = 1e-6;
@@ -228,15 +237,25 @@ impl Ctx<'_> {
             if s0 < -TOL_MM || s1 < -TOL_MM {
                 return Ok(true);
             }
-            let g = t.grid(model, self.step_mm)?;
+            let g = t.grid(model, self.step_mm, 0)?;
             if model.boxes_apart(&g.coarse, boxes) {
                 return Ok(false);
             }
-            if let Some(c) = self.bisect(t, p, boxes, s0, s1)? {
+            if let Some(c) = self.bisect(t, p)? {
                 return Ok(c);
             }
-        }
-        if model.boxes_apart(t.fine(model, self.step_mm, counts)?, boxes) {
+            // Undecided: unless the finer grid's boxes touch the stay's (then so do the fine
+            // boxes), the fine boxes may still be apart.
+            let g = t.grid(model, self.step_mm, 1)?;
+            if model.boxes_apart(&g.coarse, boxes) {
+                return Ok(false);
+            }
+            if !self.touching(&g.union, boxes)
+                && model.boxes_apart(t.fine(model, self.step_mm, counts)?, boxes)
+            {
+                return Ok(false);
+            }
+        } else if model.boxes_apart(t.fine(model, self.step_mm, counts)?, boxes) {
             return Ok(false);
         }
         counts.motion_checks += 1;
@@ -256,12 +275,14 @@ impl Ctx<'_> {
             if model.boxes_apart(&t.one_piece, &u.one_piece) {
                 return Ok(false);
             }
-            let (gt, gu) = (t.grid(model, step)?, u.grid(model, step)?);
-            if model.boxes_apart(&gt.coarse, &gu.coarse) {
-                return Ok(false);
-            }
-            if self.touching(&gt.union, &gu.union) {
-                return Ok(true);
+            for level in 0..2 {
+                let (gt, gu) = (t.grid(model, step, level)?, u.grid(model, step, level)?);
+                if model.boxes_apart(&gt.coarse, &gu.coarse) {
+                    return Ok(false);
+                }
+                if self.touching(&gt.union, &gu.union) {
+                    return Ok(true);
+                }
             }
         }
         let tf = *t.fine(model, step, counts)?;
@@ -306,62 +327,78 @@ impl Ctx<'_> {
         }
     }
 
-    /// Certificates 3 and 4 inside the move: bisects [0, 1] at dyadic t (solids and boxes
-    /// cached per move), measuring the exact slack against the stay there, until a slack
-    /// below −1e-6 mm (`Some(true)`), every piece's lower bound at least step + 1e-6 mm
-    /// (`Some(false)`), or a piece too short to split (`None`: undecided). A piece's bound is
-    /// the better of the Lipschitz one from its ends' slacks and the box slack of its sweep
-    /// boxes (the ends' boxes grown by the piece's deviation, module docs).
-    fn bisect(
-        &self,
-        t: &mut Move,
-        other: &PosedBoom,
-        other_boxes: &BoomBoxes,
-        s0: f64,
-        s1: f64,
-    ) -> Result<Option<bool>, ClearanceError> {
-        let need = self.step_mm + TOL_MM;
-        let least_mm = 4.0 * self.step_mm;
+    /// Certificates 3 and 4 inside the move, solid pair by solid pair: bisects [0, 1] at
+    /// dyadic t (solids cached per move), until a measured slack below −1e-6 mm at a piece's
+    /// end (`Some(true)`), every pair cleared on every piece (`Some(false)`), or a piece too
+    /// short to split (`None`: undecided). A pair is cleared on a piece when its signed
+    /// distance at one end, less the piece's vertex displacement D and deviation, is at least
+    /// its margin + step + 1e-6 mm (module docs); the distance is the bounding capsules' when
+    /// that suffices, else measured. A pair cleared on a piece stays cleared on its parts.
+    fn bisect(&self, t: &mut Move, other: &PosedBoom) -> Result<Option<bool>, ClearanceError> {
+        let need = self.step_mm / 2.0 + TOL_MM;
+        let least_mm = self.step_mm / 4.0;
+        let m = self.model.margins();
+        let margin = |i: usize, j: usize| {
+            if i == 0 && j == 0 {
+                m.arm_to_arm_mm
+            } else {
+                m.boom_to_boom_mm
+            }
+        };
         let full = 1u64 << MAX_LEVEL;
-        // (level, index, slack at start, slack at end): the piece [i, i+1] / 2^level.
-        let mut stack = vec![(0u32, 0u64, s0, s1)];
-        while let Some((level, i, sa, sb)) = stack.pop() {
+        let mut exact: HashMap<(u64, usize, usize), f64> = HashMap::new();
+        // (level, index, pairs still to clear as a bit mask): the piece [i, i+1] / 2^level.
+        let mut stack = vec![(0u32, 0u64, u16::MAX)];
+        while let Some((level, i, mut active)) = stack.pop() {
             let dt = t_piece(level);
-            let len = t.travel_mm * dt;
-            if 0.5 * (sa + sb - len) >= need {
-                continue;
-            }
-            let (ka, kb) = (i << (MAX_LEVEL - level), (i + 1) << (MAX_LEVEL - level));
-            let ba = if ka == 0 {
-                t.end_boxes[0]
-            } else {
-                t.at_key(self.model, ka)?.1
-            };
-            let bb = if kb == full {
-                t.end_boxes[1]
-            } else {
-                t.at_key(self.model, kb)?.1
-            };
             let dev = deviation_mm(t.travel_mm, t.accel_mm, dt);
-            if self.box_slack_mm(&grown(&union(&ba, &bb), dev), other_boxes) >= need {
+            let ends = [i << (MAX_LEVEL - level), (i + 1) << (MAX_LEVEL - level)];
+            for k in ends {
+                if k != 0 && k != full {
+                    t.at_key(self.model, k)?;
+                }
+            }
+            let (Some(pa), Some(pb)) = (t.posed(ends[0]), t.posed(ends[1])) else {
+                return Ok(None);
+            };
+            let shift: [f64; 4] = std::array::from_fn(|s| vertex_shift_mm(pa, pb, s));
+            for bit in 0..16 {
+                if active & (1 << bit) == 0 {
+                    continue;
+                }
+                let (si, sj) = (bit / 4, bit % 4);
+                let req = need + margin(si, sj) + shift[si] + dev;
+                let o = &other.solids()[sj];
+                let mut cleared = false;
+                for (end, p) in [(ends[0], pa), (ends[1], pb)] {
+                    let s = &p.solids()[si];
+                    if s.distance_lower_bound(o) >= req {
+                        cleared = true;
+                        break;
+                    }
+                    let d = *exact
+                        .entry((end, si, sj))
+                        .or_insert_with(|| s.signed_distance(o));
+                    if d - margin(si, sj) < -TOL_MM {
+                        return Ok(Some(true));
+                    }
+                    if d >= req {
+                        cleared = true;
+                        break;
+                    }
+                }
+                if cleared {
+                    active &= !(1 << bit);
+                }
+            }
+            if active == 0 {
                 continue;
             }
-            if len <= least_mm || level >= MAX_LEVEL {
+            if t.travel_mm * dt <= least_mm || level >= MAX_LEVEL {
                 return Ok(None);
             }
-            let (l2, mid) = (level + 1, 2 * i + 1);
-            let left = t.side == Side::Left;
-            let posed = &t.at_key(self.model, mid << (MAX_LEVEL - l2))?.0;
-            let sm = if left {
-                self.model.boom_to_boom(posed, other).slack_mm()
-            } else {
-                self.model.boom_to_boom(other, posed).slack_mm()
-            };
-            if sm < -TOL_MM {
-                return Ok(Some(true));
-            }
-            stack.push((l2, mid, sm, sb));
-            stack.push((l2, 2 * i, sa, sm));
+            stack.push((level + 1, 2 * i + 1, active));
+            stack.push((level + 1, 2 * i, active));
         }
         Ok(Some(false))
     }

@@ -100,6 +100,27 @@ impl Solid {
         core + self.radius_mm
     }
 
+    /// The core's vertices in the query frame: a segment's two ends, or a box's eight
+    /// corners, and how many of the eight slots are used. The solid is their convex hull
+    /// swept by a ball of `radius_mm`; the vertices are fixed to the boom's links.
+    pub fn core_vertices(&self) -> ([Vector; 8], usize) {
+        let mut out = [Vector::ZERO; 8];
+        match &self.core {
+            Core::Segment(s) => {
+                out[0] = s.a;
+                out[1] = s.b;
+                (out, 2)
+            }
+            Core::Cuboid(_, pose, [u, v, w]) => {
+                for (k, o) in out.iter_mut().enumerate() {
+                    let sign = |bit: usize| if k & bit == 0 { -1.0 } else { 1.0 };
+                    *o = pose.translation + *u * sign(1) + *v * sign(2) + *w * sign(4);
+                }
+                (out, 8)
+            }
+        }
+    }
+
     /// Signed distance to `other`, mm: the gap when apart, minus the penetration depth when
     /// they overlap.
     pub fn signed_distance(&self, other: &Solid) -> f64 {
