@@ -80,14 +80,14 @@ impl<'a> Move<'a> {
         }
     }
 
-    /// The solids at t = k / 2^MAX_LEVEL, if computed (the ends always are).
-    pub(super) fn posed(&self, k: u64) -> Option<&PosedBoom> {
+    /// The solids and exact boxes at t = k / 2^MAX_LEVEL, if computed (the ends always are).
+    pub(super) fn posed(&self, k: u64) -> Option<(&PosedBoom, &BoomBoxes)> {
         if k == 0 {
-            Some(self.ends[0].1)
+            Some((self.ends[0].1, &self.end_boxes[0]))
         } else if k == 1 << MAX_LEVEL {
-            Some(self.ends[1].1)
+            Some((self.ends[1].1, &self.end_boxes[1]))
         } else {
-            self.dyadic.get(&k).map(|(p, _)| p)
+            self.dyadic.get(&k).map(|(p, b)| (p, b))
         }
     }
 

@@ -81,6 +81,35 @@ fn vertex_shift_mm(a: &PosedBoom, b: &PosedBoom, solid: usize) -> f64 {
     (0..n).map(|k| (vb[k] - va[k]).length()).fold(0.0, f64::max)
 }
 
+/// A cheap hash for the bisection's caches (keys are dyadic indices and pair bits).
+#[derive(Default, Clone, Copy)]
+struct Mix;
+
+/// [`Mix`]'s hasher: one multiply of the u64 key.
+#[derive(Default)]
+struct MixHasher(u64);
+
+impl std::hash::BuildHasher for Mix {
+    type Hasher = MixHasher;
+    fn build_hasher(&self) -> MixHasher {
+        MixHasher(0)
+    }
+}
+
+impl std::hash::Hasher for MixHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = (self.0 ^ u64::from(b)).wrapping_mul(0x100_0000_01b3);
+        }
+    }
+    fn write_u64(&mut self, v: u64) {
+        self.0 = (self.0 ^ v).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+    }
+}
+
 /// Slack or gap tolerance of the certificates, mm.
 pub(super) const TOL_MM: f64 = 1e-6;
 
@@ -241,7 +270,7 @@ impl Ctx<'_> {
             if model.boxes_apart(&g.coarse, boxes) {
                 return Ok(false);
             }
-            if let Some(c) = self.bisect(t, p)? {
+            if let Some(c) = self.bisect(t, p, boxes)? {
                 return Ok(c);
             }
             // Undecided: unless the finer grid's boxes touch the stay's (then so do the fine
@@ -331,10 +360,16 @@ impl Ctx<'_> {
     /// dyadic t (solids cached per move), until a measured slack below −1e-6 mm at a piece's
     /// end (`Some(true)`), every pair cleared on every piece (`Some(false)`), or a piece too
     /// short to split (`None`: undecided). A pair is cleared on a piece when its signed
-    /// distance at one end, less the piece's vertex displacement D and deviation, is at least
-    /// its margin + step + 1e-6 mm (module docs); the distance is the bounding capsules' when
+    /// distance at one end, less the piece's vertex displacement D and deviation, or the gap of
+    /// its boxes (the ends' union grown by the deviation) to the stay's, is at least its
+    /// margin + step/2 + 1e-6 mm (module docs); the distance is the bounding capsules' when
     /// that suffices, else measured. A pair cleared on a piece stays cleared on its parts.
-    fn bisect(&self, t: &mut Move, other: &PosedBoom) -> Result<Option<bool>, ClearanceError> {
+    fn bisect(
+        &self,
+        t: &mut Move,
+        other: &PosedBoom,
+        other_boxes: &BoomBoxes,
+    ) -> Result<Option<bool>, ClearanceError> {
         let need = self.step_mm / 2.0 + TOL_MM;
         let least_mm = self.step_mm / 4.0;
         let m = self.model.margins();
@@ -346,7 +381,9 @@ impl Ctx<'_> {
             }
         };
         let full = 1u64 << MAX_LEVEL;
-        let mut exact: HashMap<(u64, usize, usize), f64> = HashMap::new();
+        // Capsule lower bounds and measured distances, by (end, solid pair).
+        let mut capsule: HashMap<u64, f64, Mix> = HashMap::default();
+        let mut exact: HashMap<u64, f64, Mix> = HashMap::default();
         // (level, index, pairs still to clear as a bit mask): the piece [i, i+1] / 2^level.
         let mut stack = vec![(0u32, 0u64, u16::MAX)];
         while let Some((level, i, mut active)) = stack.pop() {
@@ -358,37 +395,49 @@ impl Ctx<'_> {
                     t.at_key(self.model, k)?;
                 }
             }
-            let (Some(pa), Some(pb)) = (t.posed(ends[0]), t.posed(ends[1])) else {
+            let (Some((pa, ba)), Some((pb, bb))) = (t.posed(ends[0]), t.posed(ends[1])) else {
                 return Ok(None);
             };
-            let shift: [f64; 4] = std::array::from_fn(|s| vertex_shift_mm(pa, pb, s));
+            let mut shift = [f64::NAN; 4];
             for bit in 0..16 {
                 if active & (1 << bit) == 0 {
                     continue;
                 }
                 let (si, sj) = (bit / 4, bit % 4);
+                // The piece's boxes: the ends' union grown by the deviation.
+                let piece = ba.boxes[si].union(&bb.boxes[si]).inflated(dev);
+                if piece.gap_mm(&other_boxes.boxes[sj]) >= need + margin(si, sj) {
+                    active &= !(1 << bit);
+                    continue;
+                }
+                if shift[si].is_nan() {
+                    shift[si] = vertex_shift_mm(pa, pb, si);
+                }
                 let req = need + margin(si, sj) + shift[si] + dev;
                 let o = &other.solids()[sj];
-                let mut cleared = false;
-                for (end, p) in [(ends[0], pa), (ends[1], pb)] {
-                    let s = &p.solids()[si];
-                    if s.distance_lower_bound(o) >= req {
-                        cleared = true;
-                        break;
-                    }
+                let ends = [(ends[0], pa), (ends[1], pb)];
+                let key = |end: u64| (end << 4) | bit as u64;
+                let cleared = ends.iter().any(|&(end, p)| {
+                    *capsule
+                        .entry(key(end))
+                        .or_insert_with(|| p.solids()[si].distance_lower_bound(o))
+                        >= req
+                });
+                if cleared {
+                    active &= !(1 << bit);
+                    continue;
+                }
+                for (end, p) in ends {
                     let d = *exact
-                        .entry((end, si, sj))
-                        .or_insert_with(|| s.signed_distance(o));
+                        .entry(key(end))
+                        .or_insert_with(|| p.solids()[si].signed_distance(o));
                     if d - margin(si, sj) < -TOL_MM {
                         return Ok(Some(true));
                     }
                     if d >= req {
-                        cleared = true;
+                        active &= !(1 << bit);
                         break;
                     }
-                }
-                if cleared {
-                    active &= !(1 << bit);
                 }
             }
             if active == 0 {
