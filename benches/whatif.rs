@@ -1,8 +1,8 @@
 //! What-if scenarios per second on the default pattern (issue 6), per method: aim both
 //! booms from the true pose, add noise, locate, make the scenario plan from the estimate
-//! (depth compensation, the 42 holes' IK warm-started from the nominal plan, clearance at
-//! the estimate, boom-to-boom conflicts, the nominal sequence re-timed) and drill it by FK
-//! on the truth. `whatif_scenario`: one scenario at a time on one thread;
+//! (depth compensation, the 41 holes' IK warm-started from the nominal plan, clearance at
+//! the estimate, boom-to-boom conflicts between holes and moves, the nominal timeline's
+//! orders timed safely) and drill it by FK on the truth. `whatif_scenario`: one scenario at a time on one thread;
 //! `whatif_sweep`: batches of 64 scenarios through `sweep` on every core (rayon), as
 //! `jumbo whatif` runs them. Goal: ≥ 500 scenarios/s on the 2-core machine, plan included.
 

@@ -44,25 +44,34 @@
 //! 2. *Fine boxes touch.* The fine boxes hold the whole sweep (`plan::clearance::sweep`), so
 //!    they contain every grid configuration's exact boxes and their union U. If U of one
 //!    transit comes within a solid pair's margin (less 1e-6 mm) of U of the other, their
-//!    fine boxes are not apart: a transit-transit **conflict**.
+//!    fine boxes are not apart: a transit-transit **conflict**. Against a stay's boxes the
+//!    same only says that the motion check decides (the fine boxes need not be built).
 //! 3. *A configuration breaks the margin.* `motion_vs_boom` measures both ends, and its
 //!    lower bound on the slack over the move is a guarantee, so a configuration on the move
 //!    with a measured slack below −1e-6 mm makes it report the move unclear; the fine boxes
 //!    hold that configuration's solids, so they are not apart either: a transit-stay
 //!    **conflict**. The ends' slacks are [`super::conflicts`]'s (measured when only a bound
 //!    is known) or, for the park, measured here; inside the move see 4.
-//! 4. *Far all along.* If the slack is at least step + 1e-6 mm everywhere on the move,
-//!    `motion_vs_boom` reports it clear: each of its samples then has slack s ≥ step, so its
-//!    next sample is max(step, s)/M ≤ s/M further, and its bound between them,
-//!    (s + s' − M Δt)/2, is at least s'/2 ≥ 0. The move is bisected at dyadic t (solids
-//!    cached per move, shared by every stay it meets); a piece is cleared when the better of
-//!    (s_a + s_b − M Δt)/2 (its ends' slacks s_a, s_b, Lipschitz) and the box slack of its
-//!    grown end boxes against the stay's boxes is at least step + 1e-6 mm: **no conflict**
-//!    once every piece is. A measured slack below −1e-6 mm on the way is 3.
+//! 4. *Far all along.* If the slack is at least step/2 + 1e-6 mm everywhere on the move,
+//!    `motion_vs_boom` reports it clear: its first sample is not below 0, and from a sample
+//!    with slack s its next one is max(step, s)/M further, so its bound between them,
+//!    (s + s' − M Δt)/2, is at least s'/2 when s ≥ step and (s + s' − step)/2 ≥ 0 otherwise.
+//!    The move is bisected at dyadic t (solids cached per move, shared by every stay it
+//!    meets), solid pair by solid pair (a pair cleared on a piece is cleared on its parts).
+//!    On a piece, let D be the most any core vertex of the moving solid moved between the
+//!    piece's ends (measured). The solid is the hull of its vertices swept by a ball, so at
+//!    t_b it lies within D of itself at t_a (same barycentric weights, same ball offset), so
+//!    the hull of the two lies within D of either, and the solid over the piece within
+//!    D + deviation of either end. A pair is cleared on the piece when its signed distance
+//!    at one end (from the bounding capsules, `Solid::distance_lower_bound`, when that is
+//!    already enough, else measured) less D and the deviation, or the gap of the piece's
+//!    grown boxes to the stay's, is at least its margin + step/2 + 1e-6 mm; **no conflict**
+//!    once every pair is cleared on every piece. A measured slack below −1e-6 mm on the way
+//!    is 3.
 //!
-//! Only what none of these decides (a move that passes within about step of the stay, or
-//! pieces too short to split further) goes to the definition (fine boxes, then the motion
-//! check). `tests/whatif_plan.rs` compares with the brute force.
+//! Only what none of these decides (a move that passes within about step/2 of the stay's
+//! margin, where pieces become too short to split) goes to the definition (fine boxes, then
+//! the motion check). `tests/whatif_plan.rs` compares with the brute force.
 
 use std::cell::RefCell;
 use std::collections::HashMap;
@@ -150,7 +159,7 @@ pub struct BoomRound<'a> {
 /// One activity of a chain, as the tests see it.
 enum Place<'a> {
     Park,
-    Stay(Option<usize>, &'a PosedBoom, BoomBoxes),
+    Stay(Option<usize>, &'a PosedBoom, Box<BoomBoxes>),
     Transit(Box<Move<'a>>),
 }
 
@@ -221,7 +230,7 @@ fn places<'a>(
             Activity::Park => Place::Park,
             Activity::Stay(i) => {
                 let (h, _, p) = at(i);
-                Place::Stay(h, p, BoomBoxes::of(p))
+                Place::Stay(h, p, Box::new(BoomBoxes::of(p)))
             }
             Activity::Transit(i) => {
                 let from = if i == 0 { park } else { at(i - 1) };
