@@ -50,6 +50,8 @@ pub(super) struct Grid {
     pub(super) union: BoomBoxes,
     /// The coarse boxes.
     pub(super) coarse: BoomBoxes,
+    /// Its level g (2^g pieces).
+    pub(super) level: u32,
 }
 
 impl<'a> Move<'a> {
@@ -134,6 +136,7 @@ impl<'a> Move<'a> {
             self.grids[level] = Some(Grid {
                 coarse: grown(&all, dev + fine_growth(self.travel_mm, step_mm) + TOL_MM),
                 union: all,
+                level: g,
             });
         }
         self.grids[level]

@@ -394,7 +394,10 @@ impl Ctx<'_> {
         let mut capsule: HashMap<u64, f64, Mix> = HashMap::default();
         let mut exact: HashMap<u64, f64, Mix> = HashMap::default();
         // (level, index, pairs still to clear as a bit mask): the piece [i, i+1] / 2^level.
-        let mut stack = vec![(0u32, 0u64, u16::MAX)];
+        // From the coarse grid's pieces (its solids are computed): coarser ones rarely clear.
+        let g0 = t.grid(self.model, self.step_mm, 0)?.level;
+        let mut stack: Vec<(u32, u64, u16)> =
+            (0..1u64 << g0).rev().map(|i| (g0, i, u16::MAX)).collect();
         while let Some((level, i, mut active)) = stack.pop() {
             let dt = t_piece(level);
             let dev = deviation_mm(t.travel_mm, t.accel_mm, dt);
