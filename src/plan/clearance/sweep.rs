@@ -22,6 +22,11 @@ use super::model::ClearanceModel;
 use super::motion::MotionBound;
 use crate::rig::{JointVector, Side};
 
+/// Boom travel between the samples of the swept boxes the timeline prunes and decides
+/// move-against-move conflicts with, mm (at least; the rig's motion step if larger). The
+/// boxes are inflated by half of it, so coarse is cheap and still sound.
+pub const TIMELINE_BOXES_STEP_MM: f64 = 100.0;
+
 /// An axis-aligned box in {C}, mm.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Aabb {

@@ -165,6 +165,7 @@ pub(crate) fn safe_timeline(
     let mut conflicts = hard;
     if parks_enforced {
         conflicts.extend(park_conflicts.iter().copied());
+        conflicts.sort_unstable_by_key(|c| (c.left, c.right));
     }
     let max_flips = req.settings.search.max_nodes.min(MAX_FLIPS);
     let inp = SafeInput {

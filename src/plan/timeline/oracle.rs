@@ -23,6 +23,7 @@ use std::collections::HashMap;
 
 use rayon::prelude::*;
 
+use super::super::clearance::sweep::TIMELINE_BOXES_STEP_MM;
 use super::super::clearance::{BoomBoxes, ClearanceModel, PosedBoom};
 use super::super::pairs::Posed;
 use super::super::pipeline::PlanError;
@@ -76,9 +77,8 @@ pub(crate) struct ActivityClearance<'a> {
     pub settled: usize,
 }
 
-/// Boom travel between the samples of a move's swept boxes, mm, at least: the boxes only
-/// prune (they are inflated by half of it), so coarse is cheap and still sound.
-const BOXES_STEP_MM: f64 = 100.0;
+/// Boom travel between the samples of a move's swept boxes, mm, at least.
+const BOXES_STEP_MM: f64 = TIMELINE_BOXES_STEP_MM;
 
 const UNKNOWN: u8 = 0;
 const CLEAR: u8 = 1;
