@@ -63,16 +63,8 @@ pub fn solve_timing_lp(
         });
     }
     let t_col = m;
-    let (mut rows, mut cols, mut vals, mut b) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
-    let mut row = |entries: &[(usize, f64)], rhs: f64| {
-        let r = b.len();
-        for &(c, v) in entries {
-            rows.push(r);
-            cols.push(c);
-            vals.push(v);
-        }
-        b.push(rhs);
-    };
+    let mut lp = LpRows::default();
+    let mut row = |entries: &[(usize, f64)], rhs: f64| lp.push(entries, rhs);
     for (k, order) in orders.iter().enumerate() {
         for (pos, &h) in order.iter().enumerate() {
             let release = if pos == 0 { p.park_s[k][h] } else { 0.0 };
@@ -99,24 +91,9 @@ pub fn solve_timing_lp(
         let d = p.drill_s[k_first][first];
         row(&[(col[first], 1.0), (col[second], -1.0)], -d);
     }
-    let n_rows = b.len();
-    let a = CscMatrix::new_from_triplets(n_rows, m + 1, rows, cols, vals);
-    let pm = CscMatrix::<f64>::zeros((m + 1, m + 1));
     let mut q = vec![1.0 / m.max(1) as f64; m + 1];
     q[t_col] = 1.0;
-    let settings = DefaultSettingsBuilder::default()
-        .verbose(false)
-        .tol_gap_abs(1e-12)
-        .tol_gap_rel(1e-13)
-        .tol_feas(1e-13)
-        .tol_ktratio(1e-9)
-        .build()
-        .map_err(|e| LpError(e.to_string()))?;
-    let cones = [NonnegativeConeT(n_rows)];
-    let mut solver = DefaultSolver::new(&pm, &q, &a, &b, &cones, settings)
-        .map_err(|e| LpError(e.to_string()))?;
-    solver.solve();
-    let sol = &solver.solution;
+    let sol = solve_rows(lp, m + 1, &q)?;
     let mut start_s = vec![f64::NAN; p.n];
     for (i, &h) in holes.iter().enumerate() {
         start_s[h] = sol.x[i];
@@ -126,6 +103,61 @@ pub fn solve_timing_lp(
         solved: sol.status == SolverStatus::Solved,
         start_s,
         makespan_s: sol.x[t_col],
+        iterations: sol.iterations,
+    })
+}
+
+/// Rows of A x ≤ b as triplets, for the timing LPs (all in the non-negative cone).
+#[derive(Debug, Default)]
+pub(crate) struct LpRows {
+    rows: Vec<usize>,
+    cols: Vec<usize>,
+    vals: Vec<f64>,
+    b: Vec<f64>,
+}
+
+impl LpRows {
+    /// Adds the row Σ v·x_c ≤ rhs.
+    pub(crate) fn push(&mut self, entries: &[(usize, f64)], rhs: f64) {
+        let r = self.b.len();
+        for &(c, v) in entries {
+            self.rows.push(r);
+            self.cols.push(c);
+            self.vals.push(v);
+        }
+        self.b.push(rhs);
+    }
+}
+
+/// What Clarabel returned for an LP.
+pub(crate) struct LpSolution {
+    pub(crate) status: SolverStatus,
+    pub(crate) x: Vec<f64>,
+    pub(crate) iterations: u32,
+}
+
+/// Minimises q·x subject to `rows` over `n_cols` variables, with tight tolerances (the
+/// answers are compared with exact longest paths).
+pub(crate) fn solve_rows(rows: LpRows, n_cols: usize, q: &[f64]) -> Result<LpSolution, LpError> {
+    let n_rows = rows.b.len();
+    let a = CscMatrix::new_from_triplets(n_rows, n_cols, rows.rows, rows.cols, rows.vals);
+    let pm = CscMatrix::<f64>::zeros((n_cols, n_cols));
+    let settings = DefaultSettingsBuilder::default()
+        .verbose(false)
+        .tol_gap_abs(1e-12)
+        .tol_gap_rel(1e-13)
+        .tol_feas(1e-13)
+        .tol_ktratio(1e-9)
+        .build()
+        .map_err(|e| LpError(e.to_string()))?;
+    let cones = [NonnegativeConeT(n_rows)];
+    let mut solver = DefaultSolver::new(&pm, q, &a, &rows.b, &cones, settings)
+        .map_err(|e| LpError(e.to_string()))?;
+    solver.solve();
+    let sol = &solver.solution;
+    Ok(LpSolution {
+        status: sol.status,
+        x: sol.x.clone(),
         iterations: sol.iterations,
     })
 }

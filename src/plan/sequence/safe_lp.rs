@@ -10,13 +10,10 @@
 //! are difference constraints), and every variable has a positive weight, so the optimum is
 //! that least element, which is what the label-correcting longest path computes.
 
-use clarabel::algebra::CscMatrix;
-use clarabel::solver::{
-    DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus,
-};
+use clarabel::solver::SolverStatus;
 
 use super::events::{Activity, ActivityConflict, BoomChain};
-use super::lp::LpError;
+use super::lp::{LpError, LpRows, solve_rows};
 use super::model::BOOMS;
 
 /// What Clarabel found, against the times it checks.
@@ -45,16 +42,8 @@ pub fn check_safe_timing(
     let offset = [0, chains[0].activities()];
     let events = offset[1] + chains[1].activities();
     let t_col = events;
-    let (mut rows, mut cols, mut vals, mut b) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
-    let mut row = |entries: &[(usize, f64)], rhs: f64| {
-        let r = b.len();
-        for &(c, v) in entries {
-            rows.push(r);
-            cols.push(c);
-            vals.push(v);
-        }
-        b.push(rhs);
-    };
+    let mut lp = LpRows::default();
+    let mut row = |entries: &[(usize, f64)], rhs: f64| lp.push(entries, rhs);
     row(&[(t_col, -1.0)], 0.0);
     for k in 0..BOOMS {
         let c = &chains[k];
@@ -94,24 +83,9 @@ pub fn check_safe_timing(
             0.0,
         );
     }
-    let n_rows = b.len();
-    let a = CscMatrix::new_from_triplets(n_rows, events + 1, rows, cols, vals);
-    let pm = CscMatrix::<f64>::zeros((events + 1, events + 1));
     let mut q = vec![1.0 / events as f64; events + 1];
     q[t_col] = 1.0;
-    let settings = DefaultSettingsBuilder::default()
-        .verbose(false)
-        .tol_gap_abs(1e-12)
-        .tol_gap_rel(1e-13)
-        .tol_feas(1e-13)
-        .tol_ktratio(1e-9)
-        .build()
-        .map_err(|e| LpError(e.to_string()))?;
-    let cones = [NonnegativeConeT(n_rows)];
-    let mut solver = DefaultSolver::new(&pm, &q, &a, &b, &cones, settings)
-        .map_err(|e| LpError(e.to_string()))?;
-    solver.solve();
-    let sol = &solver.solution;
+    let sol = solve_rows(lp, events + 1, &q)?;
     let max_time_diff_s = (0..BOOMS)
         .flat_map(|k| (0..chains[k].activities()).map(move |j| (k, j)))
         .map(|(k, j)| (sol.x[offset[k] + j] - times[k][j]).abs())
