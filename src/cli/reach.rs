@@ -72,6 +72,23 @@ pub fn run(a: &ReachArgs) -> Result<(), CliError> {
     };
     let map = reach_map(&loaded.rig, &site.profile, &pose, &face, a.direction, &opts);
     let h = loc.h.unwrap_or(f64::NAN);
+    // Files first: a reader that stops early (`| head`) ends the process at the next print.
+    if let Some(path) = &a.svg {
+        let title = format!(
+            "Reach of rig {}, holes {}",
+            loaded.rig.id,
+            a.direction.label()
+        );
+        let subtitle = format!(
+            "carriage by {}: E = {:.0} mm, H = {:.0} mm; grid {} mm",
+            loc.method,
+            loc.e.unwrap_or(f64::NAN),
+            h,
+            a.step
+        );
+        let scene = reach_scene(&map, &site.profile, &title, &subtitle);
+        write_atomic(path, &to_svg(&scene, &SvgOptions::default()))?;
+    }
     outln!(
         "jumbo reach: rig {}, carriage by {} (E = {:.1} mm, H = {:.1} mm, {:.0} mm from the face), holes {}",
         loaded.rig.id,
@@ -110,20 +127,6 @@ pub fn run(a: &ReachArgs) -> Result<(), CliError> {
         floor_band.len()
     );
     if let Some(path) = &a.svg {
-        let title = format!(
-            "Reach of rig {}, holes {}",
-            loaded.rig.id,
-            a.direction.label()
-        );
-        let subtitle = format!(
-            "carriage by {}: E = {:.0} mm, H = {:.0} mm; grid {} mm",
-            loc.method,
-            loc.e.unwrap_or(f64::NAN),
-            h,
-            a.step
-        );
-        let scene = reach_scene(&map, &site.profile, &title, &subtitle);
-        write_atomic(path, &to_svg(&scene, &SvgOptions::default()))?;
         outln!("  map written to {}", path.display());
     }
     Ok(())

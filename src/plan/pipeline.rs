@@ -457,7 +457,11 @@ fn plan_file(parts: &FileParts, motion_warnings: Vec<String>) -> PlanFile {
             gap: if lb > 0.0 { (ms - lb) / lb } else { 0.0 },
             drilling_apart_s: timeline.drilling_apart_s,
             utilisation: drilled.map(|d| if ms > 0.0 { d / ms } else { 0.0 }),
-            conflicts_resolved: c.total(),
+            conflicts_resolved: if timeline.parks_enforced {
+                c.total()
+            } else {
+                c.total() - c.park
+            },
             conflicts: ConflictSummary {
                 stay_stay: c.stay_stay,
                 park: c.park,

@@ -12,7 +12,8 @@
 //! times are `TimingSettings::move_s` (park → first hole and last hole → park both timed as
 //! `move_s(park, q)`, as the full plan does); no activity of one boom may overlap a
 //! conflicting one of the other. Stay against stay is [`super::conflicts`], transits
-//! [`super::transits`]; parks are not enforced. The conflicts go to the timing in (left
+//! [`super::transits`]; conflicts with a park are enforced when the round can be finished
+//! that way (`Retimed::parks_enforced`), as in the timeline. The conflicts go to the timing in (left
 //! activity, right activity) order, as the timeline gives them, with the nominal plan's
 //! flip limit: at the nominal scenario the scenario plan's chains and conflicts are the full
 //! plan's, and so is its safe makespan (`tests/whatif_plan.rs`).
@@ -42,8 +43,14 @@ pub struct Retimed {
     /// Stay-against-stay conflicts: holes given to the two booms whose configurations come
     /// closer than the boom-to-boom margin.
     pub hole_conflicts: Vec<Conflict>,
-    /// Every enforced activity conflict (stays and transits), in (left, right) order.
+    /// Every enforced activity conflict (stays, transits, and parks when enforced), in
+    /// (left, right) order.
     pub conflicts: Vec<ActivityConflict>,
+    /// Whether the conflicts with a park are enforced (else their overlaps are not counted
+    /// anywhere: the what-if reports stay-against-stay violations only).
+    pub parks_enforced: bool,
+    /// Conflicts with a park found, enforced or not.
+    pub park_conflicts: usize,
     /// The transit conflicts by kind.
     pub transits: TransitCounts,
     /// The safe times, or why the orders cannot be timed safely.
@@ -142,6 +149,7 @@ pub fn retime(
     all.extend(found.parks.iter().copied());
     let table = ConflictTable::new(acts, &all);
     let parks_enforced = Finishable::new(&table, [acts[0] - 1, acts[1] - 1]).at([0, 0]);
+    let park_conflicts = found.parks.len();
     if parks_enforced {
         conflicts = all;
     }
@@ -165,6 +173,8 @@ pub fn retime(
         }
     };
     Ok(Retimed {
+        parks_enforced,
+        park_conflicts,
         orders,
         chains,
         hole_conflicts: holes_apart.conflicts,

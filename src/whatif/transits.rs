@@ -113,7 +113,9 @@ impl std::hash::BuildHasher for Mix {
 
 impl std::hash::Hasher for MixHasher {
     fn finish(&self) -> u64 {
-        self.0
+        // The table picks buckets from the low bits; a product's low bits depend only on
+        // the key's low bits, so fold the high half down.
+        self.0 ^ (self.0 >> 32)
     }
     fn write(&mut self, bytes: &[u8]) {
         for &b in bytes {

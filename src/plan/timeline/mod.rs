@@ -4,8 +4,10 @@
 //! ([`crate::plan::sequence::safe`]).
 //!
 //! Which pairs conflict is [`oracle`]'s: stays against stays exactly (the clearance stage),
-//! parks against stays and parks exactly, moves against stays and parks by certified
-//! sampling after a swept-box proof failed, moves against moves conservatively by boxes.
+//! parks against stays and parks exactly; a move against a stay or a park is a conflict
+//! when an end already clashes, clear when the ends' slacks reach the move's travel bound
+//! or its swept boxes are apart, else decided by certified sampling; moves against moves
+//! conservatively by swept boxes.
 //!
 //! **Orders.** The sequencing stage's orders keep only drilling apart. The safe-timeline
 //! search ([`crate::plan::sequence::safe_search`]) improves them with the safe makespan as
@@ -50,7 +52,7 @@ const MAX_FLIPS: usize = 2000;
 pub struct ConflictCounts {
     /// Stay against stay.
     pub stay_stay: usize,
-    /// A park against a stay or a transit.
+    /// A park against a stay, a transit or the other park.
     pub park: usize,
     /// A transit against a stay.
     pub transit_stay: usize,
@@ -92,6 +94,8 @@ pub struct Timeline {
     /// Whether the kept result started from the clear-of-the-other-boom list schedule
     /// rather than the drilling-only search's orders (both are searched).
     pub started_apart: bool,
+    /// What the search from the other start did.
+    pub other_search: SafeSearchStats,
     /// Move-against-standing pairs whose clearance was settled (boxes or sampling).
     pub pairs_checked: usize,
     /// Clarabel's timing LP on the final orientation (`None` when `search.lp_check` is off).
@@ -143,17 +147,21 @@ pub(crate) fn safe_timeline(
         max_cells: req.settings.search.timeline_cells,
     };
     let (mut searched, mut search, mut from_apart) = (None, SafeSearchStats::default(), false);
+    let mut other_search = SafeSearchStats::default();
     if limits.max_evaluations > 0 {
         let (c, s) = improve_safe(&p, &mut oracle, &mut orders, limits)?;
         let mut apart = greedy_apart(&p);
         let (ca, sa) = improve_safe(&p, &mut oracle, &mut apart, limits)?;
         from_apart = ca.better_than(&c);
-        (searched, search) = if from_apart {
+        let (kept, other) = if from_apart {
             orders = apart;
-            (Some(ca), sa)
+            ((ca, sa), s)
         } else {
-            (Some(c), s)
+            ((c, s), sa)
         };
+        searched = Some(kept.0);
+        search = kept.1;
+        other_search = other;
     }
     let chains = chains_of(&p, &orders);
     let mut table = oracle.table(&orders, &chains, true)?;
@@ -199,6 +207,7 @@ pub(crate) fn safe_timeline(
             search,
             searched_s: searched.map(|c| c.makespan_s),
             started_apart: from_apart,
+            other_search,
             pairs_checked: oracle.settled,
             safe: *safe,
             max_flips,

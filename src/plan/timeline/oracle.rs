@@ -7,8 +7,10 @@
 //! - standing against standing: a hole against a hole is the clearance stage's exact
 //!   boom-to-boom conflict; a park against a hole or a park is the exact distance between
 //!   the two configurations, computed up front;
-//! - a move against standing: the move's swept boxes ([`BoomBoxes`], conservative) a margin
-//!   away from the standing configuration's boxes prove clearance; otherwise the certified
+//! - a move against standing: a conflict when an end of the move already clashes; clear when
+//!   the ends' slacks add up to the move's travel bound M (the slack changes by at most M
+//!   over the move), or when the move's swept boxes ([`BoomBoxes`], conservative) are a
+//!   margin away from the standing configuration's boxes; otherwise the certified
 //!   conservative sampling of [`ClearanceModel::motion_vs_boom`] decides;
 //! - a move against a move: their swept boxes apart, else a conflict. Conservative (the two
 //!   moves might not come close at the times they would overlap), and cheap: a move lasts
