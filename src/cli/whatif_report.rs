@@ -10,10 +10,10 @@ use serde_json::json;
 use super::out::outln;
 use super::whatif_args::WhatifArgs;
 
-const HEADER: &str = "scenario,method,muck_mm,muck_left_minus_right_mm,muck_front_minus_back_mm,park_distance_mm,yaw_deg,e_true_mm,left_ahead_mm,roll_deg,pitch_deg,status,h_true_mm,e_est_mm,h_est_mm,e_error_mm,h_error_mm,pose_error_mm,pose_error_deg,collar_pos_mean_mm,collar_pos_p95_mm,collar_pos_max_mm,collar_other_mean_mm,collar_other_p95_mm,collar_other_max_mm,bottom_pos_mean_mm,bottom_pos_p95_mm,bottom_pos_max_mm,bottom_other_mean_mm,bottom_other_p95_mm,bottom_other_max_mm,drilled,unreachable,clearance_violations,makespan_s,makespan_change_s,makespan_change_pct,conflicts,transit_conflicts,boom_violations,timing";
+const HEADER: &str = "scenario,method,muck_mm,muck_left_minus_right_mm,muck_front_minus_back_mm,park_distance_mm,yaw_deg,e_true_mm,left_ahead_mm,roll_deg,pitch_deg,status,h_true_mm,e_est_mm,h_est_mm,e_error_mm,h_error_mm,pose_error_mm,pose_error_deg,collar_pos_mean_mm,collar_pos_p95_mm,collar_pos_max_mm,collar_other_mean_mm,collar_other_p95_mm,collar_other_max_mm,bottom_pos_mean_mm,bottom_pos_p95_mm,bottom_pos_max_mm,bottom_other_mean_mm,bottom_other_p95_mm,bottom_other_max_mm,drilled,unreachable,clearance_violations,makespan_s,makespan_change_s,makespan_change_pct,conflicts,transit_conflicts,boom_violations,park_conflicts,parks_enforced,timing";
 
 /// Empty cells after the status and H of a row without an estimate.
-const EMPTY_CELLS: usize = 28;
+const EMPTY_CELLS: usize = 30;
 
 /// A number with `d` decimals, empty when it is not finite.
 fn num(v: f64, d: usize) -> String {
@@ -89,7 +89,7 @@ pub fn csv(outcomes: &[ScenarioOutcome], methods: &[WhatifMethod], nominal_s: f6
             let drilled = m.holes.len() - m.unreachable;
             let _ = writeln!(
                 out,
-                "{},ok,{h_true},{},{},{},{},{},{},{},{},{},{},{drilled},{},{},{},{},{},{},{},{},{}",
+                "{},ok,{h_true},{},{},{},{},{},{},{},{},{},{},{drilled},{},{},{},{},{},{},{},{},{},{},{}",
                 lead(m.method),
                 num(est.e_mm, 3),
                 num(est.h_mm, 3),
@@ -109,6 +109,8 @@ pub fn csv(outcomes: &[ScenarioOutcome], methods: &[WhatifMethod], nominal_s: f6
                 m.conflicts,
                 m.transit_conflicts,
                 m.boom_violations,
+                m.park_conflicts,
+                u8::from(m.parks_enforced),
                 timing_cell(m.timing_error.as_deref())
             );
         }

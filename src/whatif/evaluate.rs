@@ -61,6 +61,11 @@ pub struct MethodOutcome {
     /// configurations break the boom-to-boom margin (the solids are in the carriage frame, so
     /// this is the same at the true pose).
     pub boom_violations: usize,
+    /// Conflicts of an activity with a boom standing at park.
+    pub park_conflicts: usize,
+    /// Whether those were kept apart (else the plan lets them overlap, as `jumbo plan`
+    /// reports in its warnings).
+    pub parks_enforced: bool,
     /// Why the scenario could not be planned, if it could not.
     pub plan_error: Option<String>,
     /// Why the plan's orders could not be timed safely, if they could not (the holes are
@@ -155,6 +160,8 @@ pub fn run_method(
         conflicts: 0,
         transit_conflicts: 0,
         boom_violations: 0,
+        park_conflicts: 0,
+        parks_enforced: false,
         plan_error: None,
         timing_error: None,
     };
@@ -220,6 +227,8 @@ pub fn run_method(
     out.conflicts = retimed.hole_conflicts.len();
     out.transit_conflicts = retimed.transits.transit_stay + retimed.transits.transit_transit;
     out.timing_error = retimed.timing.as_ref().err().cloned();
+    out.park_conflicts = retimed.park_conflicts;
+    out.parks_enforced = retimed.parks_enforced;
     out.boom_violations = boom_violations(ctx, &plan);
     out
 }
