@@ -96,3 +96,55 @@ fn list_schedule(p: &Problem, apart: bool) -> [Vec<usize>; BOOMS] {
     }
     orders
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::plan::sequence::model::{BoomMoves, Conflict, HoleTimes, Instance};
+
+    fn problem(conflicts: Vec<Conflict>) -> Problem {
+        let n = 4;
+        let inst = Instance {
+            holes: (0..n)
+                .map(|h| HoleTimes {
+                    id: format!("H{h}"),
+                    drill_s: [Some(10.0), Some(10.0)],
+                    reasons: Vec::new(),
+                })
+                .collect(),
+            // From park the holes are nearer in index order; between holes all moves are 1 s.
+            moves: std::array::from_fn(|_| BoomMoves {
+                park_s: (0..n).map(|h| 1.0 + h as f64).collect(),
+                between_s: vec![vec![1.0; n]; n],
+            }),
+            conflicts,
+        };
+        Problem::new(&inst).expect("valid")
+    }
+
+    #[test]
+    fn list_scheduling_apart_avoids_the_hole_next_to_the_other_boom() {
+        // Left takes hole 0 first; hole 1 on the right conflicts with it. Plain list
+        // scheduling sends the right boom there anyway, the apart version to hole 2.
+        let p = problem(vec![Conflict { left: 0, right: 1 }]);
+        let plain = greedy(&p);
+        let apart = greedy_apart(&p);
+        assert_eq!((plain[0][0], plain[1][0]), (0, 1));
+        assert_eq!(apart[0][0], 0);
+        assert_eq!(apart[1][0], 2);
+        let mut all: Vec<usize> = apart.iter().flatten().copied().collect();
+        all.sort_unstable();
+        assert_eq!(all, vec![0, 1, 2, 3]);
+    }
+
+    #[test]
+    fn when_every_hole_left_conflicts_the_boom_waits_and_still_takes_one() {
+        // Every right hole conflicts with left at 0: the right boom waits for the left one
+        // to leave, and every hole is still scheduled once.
+        let p = problem((1..4).map(|r| Conflict { left: 0, right: r }).collect());
+        let apart = greedy_apart(&p);
+        let mut all: Vec<usize> = apart.iter().flatten().copied().collect();
+        all.sort_unstable();
+        assert_eq!(all, vec![0, 1, 2, 3]);
+    }
+}
