@@ -100,25 +100,11 @@ fn list_schedule(p: &Problem, apart: bool) -> [Vec<usize>; BOOMS] {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::plan::sequence::model::{BoomMoves, Conflict, HoleTimes, Instance};
+    use crate::plan::sequence::model::{Conflict, uniform_instance};
 
     fn problem(conflicts: Vec<Conflict>) -> Problem {
-        let n = 4;
-        let inst = Instance {
-            holes: (0..n)
-                .map(|h| HoleTimes {
-                    id: format!("H{h}"),
-                    drill_s: [Some(10.0), Some(10.0)],
-                    reasons: Vec::new(),
-                })
-                .collect(),
-            // From park the holes are nearer in index order; between holes all moves are 1 s.
-            moves: std::array::from_fn(|_| BoomMoves {
-                park_s: (0..n).map(|h| 1.0 + h as f64).collect(),
-                between_s: vec![vec![1.0; n]; n],
-            }),
-            conflicts,
-        };
+        // From park the holes are nearer in index order; between holes all moves are 1 s.
+        let inst = uniform_instance((0..4).map(|h| 1.0 + h as f64).collect(), conflicts);
         Problem::new(&inst).expect("valid")
     }
 

@@ -234,3 +234,24 @@ impl Problem {
         }
     }
 }
+
+/// A test instance: `n` holes of 10 s on either boom, 1 s between any two holes, park moves
+/// `park_s` (the same on both booms), and `conflicts`.
+#[cfg(test)]
+pub(crate) fn uniform_instance(park_s: Vec<f64>, conflicts: Vec<Conflict>) -> Instance {
+    let n = park_s.len();
+    Instance {
+        holes: (0..n)
+            .map(|h| HoleTimes {
+                id: format!("H{h}"),
+                drill_s: [Some(10.0), Some(10.0)],
+                reasons: Vec::new(),
+            })
+            .collect(),
+        moves: std::array::from_fn(|_| BoomMoves {
+            park_s: park_s.clone(),
+            between_s: vec![vec![1.0; n]; n],
+        }),
+        conflicts,
+    }
+}

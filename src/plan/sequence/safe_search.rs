@@ -341,7 +341,7 @@ fn candidates(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::plan::sequence::model::{BoomMoves, Conflict, HoleTimes, Instance};
+    use crate::plan::sequence::model::{Conflict, Instance, uniform_instance};
 
     /// Stay-against-stay conflicts of instance holes, nothing else.
     struct StaysOnly(Vec<Conflict>);
@@ -372,20 +372,7 @@ mod tests {
     }
 
     fn instance(n: usize, conflicts: Vec<Conflict>) -> Instance {
-        Instance {
-            holes: (0..n)
-                .map(|h| HoleTimes {
-                    id: format!("H{h}"),
-                    drill_s: [Some(10.0), Some(10.0)],
-                    reasons: Vec::new(),
-                })
-                .collect(),
-            moves: std::array::from_fn(|_| BoomMoves {
-                park_s: vec![1.0; n],
-                between_s: vec![vec![1.0; n]; n],
-            }),
-            conflicts,
-        }
+        uniform_instance(vec![1.0; n], conflicts)
     }
 
     #[test]
