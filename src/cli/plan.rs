@@ -192,7 +192,7 @@ fn print_report(planned: &Planned, a: &PlanArgs) {
         s.makespan_s
     );
     outln!(
-        "  orders: {} improved for the safe timeline over {} candidates ({} timed exactly, {} accepted, {} passes, {:.1} M grid cells{}; the other start {} candidates; {} move/standing pairs settled)",
+        "  orders: {} improved for the safe timeline over {} candidates ({} ruled out by their waitless chains, {} timed exactly, {} accepted, {} passes, {:.1} M grid cells{}; the other start {} candidates; {} move/standing pairs settled)",
         if tl.started_apart {
             "list scheduling clear of the other boom's hole".to_string()
         } else {
@@ -202,6 +202,7 @@ fn print_report(planned: &Planned, a: &PlanArgs) {
             )
         },
         tl.search.evaluations,
+        tl.search.floored,
         tl.search.exact,
         tl.search.accepted,
         tl.search.passes,

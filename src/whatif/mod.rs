@@ -8,10 +8,11 @@
 //! sweep shares, including the [`nominal`] plan (the full plan once, at a nominal scenario);
 //! [`replan`] makes each scenario's plan from the estimate, warm-started from it, with
 //! [`conflicts`] (boom-to-boom at the holes) and [`transits`] (moves against stays and
-//! moves; a move's bounds and cached solids in `moving`), both pruned conservatively, and
-//! [`retime`] (the nominal timeline's orders timed safely); [`drill`] drills that plan on the truth by FK ([`execute`] is the plan-free
-//! version: design lengths, each hole's own half's boom); [`evaluate`] runs one scenario
-//! through every method; [`sweep`] runs them all in parallel; [`stats`] summarises;
+//! moves, decided as the timeline decides them, `plan::clearance::certify`), both pruned
+//! conservatively, and [`retime`] (the nominal timeline's orders timed safely); [`drill`]
+//! drills that plan on the truth by FK ([`execute`] is the plan-free version: design
+//! lengths, each hole's own half's boom); [`evaluate`] runs one scenario through every
+//! method; [`sweep`] runs them all in parallel; [`stats`] summarises;
 //! [`paper`] reproduces Figs. 11-13. No IO.
 
 pub mod conflicts;
@@ -20,7 +21,6 @@ pub mod drill;
 pub mod evaluate;
 pub mod execute;
 pub mod method;
-mod moving;
 pub mod nominal;
 pub mod paper;
 pub mod replan;

@@ -17,118 +17,20 @@
 //! only when the round can be finished that way. Stay against stay is
 //! [`super::conflicts`].
 //!
-//! **Certificates** ([`Pruning::Coarse`]; [`Pruning::None`] applies the definition to every
-//! pair, the brute force the tests compare with). Only 3 and 4 below decide pairs now, in
-//! place of the motion check, since each implies its verdict; 1 and 2 are kept as the
-//! reasoning behind the coarse grid the bisection starts from. Two bounds on how far a point p of the
-//! moving boom's solids strays over a piece [t_a, t_b] of the move, Δt = t_b − t_a:
-//!
-//! - *first order*: |p(t) − p(t')| ≤ M |t − t'|, M the move's [`MotionBound::travel_mm`], so
-//!   p(t) is within M Δt/2 of p(t_a) or p(t_b);
-//! - *second order*: along a straight joint move p'' = Σ_ij ∂²p/∂q_i∂q_j Δq_i Δq_j. For
-//!   revolute joints i ≤ j, ∂²p/∂q_i∂q_j = ω_i × (ω_j × (p − o_j)) (everything beyond joint i
-//!   turns rigidly about its axis), of norm at most R_j, the reach of joint j
-//!   (`MotionBound::reach_mm`: the farthest any point beyond j is from its axis); for a
-//!   revolute i before a prismatic j it is ω_i × z_j, norm ≤ 1; a prismatic joint before
-//!   any joint translates what follows, which changes no derivative, so 0. Hence |p''| ≤ A =
-//!   Σ_ij C_ij |Δq_i||Δq_j| with C_ij = R_max(i,j), 1 or 0, and p(t) is within A Δt²/8 of the
-//!   chord (1 − s) p(t_a) + s p(t_b) (linear interpolation error). Each solid is the convex
-//!   hull of points fixed to links (a capsule: of two frame origins, plus a ball), so the
-//!   chord points lie in the hull of the solid at t_a and at t_b, and so in the union of its
-//!   two boxes.
-//!
-//! Either way the solid over the piece lies in the union of its boxes at t_a and t_b grown by
-//! the *deviation* min(M Δt/2, A Δt²/8). The gap between boxes is a lower bound on the
-//! distance of what they hold. Then, for a pair:
-//!
-//! 1. *Sweep boxes apart.* The fine boxes are unions of exact boxes of configurations on
-//!    the move (each inside the sweep's box) grown by step/2, so they lie inside the union
-//!    of a grid's boxes (2^g pieces) grown by the pieces' deviation + step/2 (+ 1e-6 mm
-//!    against rounding): the *coarse boxes*, with g = 0 the *one-piece* boxes, free since
-//!    the ends' solids are known. A box inside another is no nearer to anything, so coarse
-//!    boxes apart imply fine boxes apart: **no conflict**.
-//! 2. *Fine boxes touch.* The fine boxes hold the whole sweep (`plan::clearance::sweep`), so
-//!    they contain every grid configuration's exact boxes and their union U. If U of one
-//!    transit comes within a solid pair's margin (less 1e-6 mm) of U of the other, their
-//!    fine boxes are not apart: a transit-transit **conflict**. Against a stay's boxes the
-//!    same only says that the motion check decides (the fine boxes need not be built).
-//! 3. *A configuration breaks the margin.* `motion_vs_boom` measures both ends, and its
-//!    lower bound on the slack over the move is a guarantee, so a configuration on the move
-//!    with a measured slack below −1e-6 mm makes it report the move unclear; the fine boxes
-//!    hold that configuration's solids, so they are not apart either: a transit-stay
-//!    **conflict**. The ends' slacks are [`super::conflicts`]'s (measured when only a bound
-//!    is known) or, for the park, measured here; inside the move see 4.
-//! 4. *Far all along.* If the slack is at least step/2 + 1e-6 mm everywhere on the move,
-//!    `motion_vs_boom` reports it clear: its first sample is not below 0, and from a sample
-//!    with slack s its next one is max(step, s)/M further, so its bound between them,
-//!    (s + s' − M Δt)/2, is at least s'/2 when s ≥ step and (s + s' − step)/2 ≥ 0 otherwise.
-//!    The move is bisected at dyadic t (solids cached per move, shared by every stay it
-//!    meets), solid pair by solid pair (a pair cleared on a piece is cleared on its parts).
-//!    On a piece, let D be the most any core vertex of the moving solid moved between the
-//!    piece's ends (measured). The solid is the hull of its vertices swept by a ball, so at
-//!    t_b it lies within D of itself at t_a (same barycentric weights, same ball offset), so
-//!    the hull of the two lies within D of either, and the solid over the piece within
-//!    D + deviation of either end. A pair is cleared on the piece when its signed distance
-//!    at one end (from the bounding capsules, `Solid::distance_lower_bound`, when that is
-//!    already enough, else measured) less D and the deviation, or the gap of the piece's
-//!    grown boxes to the stay's, is at least its margin + step/2 + 1e-6 mm; **no conflict**
-//!    once every pair is cleared on every piece. A measured slack below −1e-6 mm on the way
-//!    is 3.
-//!
-//! Only what none of these decides (a move that passes within about step/2 of the stay's
-//! margin, where pieces become too short to split) goes to the definition (fine boxes, then
-//! the motion check). `tests/whatif_plan.rs` compares with the brute force.
+//! **Deciding a pair**: [`crate::plan::clearance::certify::move_vs_standing`], the rule the
+//! timeline oracle applies too, whose certificates in front of the motion check each imply
+//! its verdict ([`Pruning::Coarse`]; [`Pruning::None`] skips the bisection and applies the
+//! definition to every pair, the brute force the tests compare with). `tests/whatif_plan.rs`
+//! compares the two.
 
 use std::cell::RefCell;
-use std::collections::HashMap;
 
 use super::conflicts::HoleConflicts;
-use super::moving::{MAX_LEVEL, Move, deviation_mm, t_piece};
-use crate::plan::clearance::{BoomBoxes, ClearanceError, ClearanceModel, PosedBoom};
+use crate::plan::clearance::{
+    BoomBoxes, ClearanceError, ClearanceModel, DecidedBy, PosedBoom, SweptMove, move_vs_standing,
+};
 use crate::plan::sequence::events::{Activity, ActivityConflict, BoomChain};
 use crate::rig::{JointVector, Side};
-
-/// The most any core vertex of solid `solid` moved from `a` to `b` (one boom at two
-/// configurations), mm.
-fn vertex_shift_mm(a: &PosedBoom, b: &PosedBoom, solid: usize) -> f64 {
-    let (va, n) = a.solids()[solid].core_vertices();
-    let (vb, _) = b.solids()[solid].core_vertices();
-    (0..n).map(|k| (vb[k] - va[k]).length()).fold(0.0, f64::max)
-}
-
-/// A cheap hash for the bisection's caches (keys are dyadic indices and pair bits).
-#[derive(Default, Clone, Copy)]
-struct Mix;
-
-/// [`Mix`]'s hasher: one multiply of the u64 key.
-#[derive(Default)]
-struct MixHasher(u64);
-
-impl std::hash::BuildHasher for Mix {
-    type Hasher = MixHasher;
-    fn build_hasher(&self) -> MixHasher {
-        MixHasher(0)
-    }
-}
-
-impl std::hash::Hasher for MixHasher {
-    fn finish(&self) -> u64 {
-        // The table picks buckets from the low bits; a product's low bits depend only on
-        // the key's low bits, so fold the high half down.
-        self.0 ^ (self.0 >> 32)
-    }
-    fn write(&mut self, bytes: &[u8]) {
-        for &b in bytes {
-            self.0 = (self.0 ^ u64::from(b)).wrapping_mul(0x100_0000_01b3);
-        }
-    }
-    fn write_u64(&mut self, v: u64) {
-        self.0 = (self.0 ^ v).wrapping_mul(0x9e37_79b9_7f4a_7c15);
-    }
-}
-
-/// Slack or gap tolerance of the certificates, mm.
-pub(super) const TOL_MM: f64 = 1e-6;
 
 /// Whether to decide pairs with the certificates before the definition.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -168,7 +70,7 @@ pub struct BoomRound<'a> {
 enum Place<'a> {
     Park(&'a PosedBoom, Box<BoomBoxes>),
     Stay(Option<usize>, &'a PosedBoom, Box<BoomBoxes>),
-    Transit(Box<Move<'a>>),
+    Transit(Box<Transit>),
 }
 
 /// Every transit conflict of the two rounds, in (left activity, right activity) order.
@@ -268,11 +170,20 @@ fn places<'a>(
             Activity::Transit(i) => {
                 let from = if i == 0 { park } else { at(i - 1) };
                 let to = if i == m { park } else { at(i) };
-                Place::Transit(Box::new(Move::new(model, round.side, from, to)))
+                Place::Transit(Box::new(Transit {
+                    holes: [from.0, to.0],
+                    mv: SweptMove::new(model, round.side, (from.1, from.2), (to.1, to.2)),
+                }))
             }
         });
     }
     Ok(row)
+}
+
+/// A transit and the holes at its ends (`None`: park).
+struct Transit {
+    holes: [Option<usize>; 2],
+    mv: SweptMove,
 }
 
 /// What every pair test needs.
@@ -288,53 +199,43 @@ struct Ctx<'a> {
 
 impl Ctx<'_> {
     /// Whether transit `t` of one boom conflicts with the other boom standing at `p` (hole
-    /// `hole`, with exact boxes `boxes`).
+    /// `hole`, with exact boxes `boxes`): the timeline's rule.
     fn transit_vs_stay(
         &self,
-        t: &mut Move,
+        t: &mut Transit,
         hole: Option<usize>,
         p: &PosedBoom,
         boxes: &BoomBoxes,
         counts: &mut TransitCounts,
     ) -> Result<bool, ClearanceError> {
-        let model = self.model;
-        // The timeline's rules, in its order (`plan::timeline::oracle`): an end that
-        // clashes; the ends' slacks exceeding the travel bound; the timeline's swept boxes
-        // apart; else the motion check, which the bisection's certificates 3 and 4 settle
-        // when they can (each implies its verdict).
-        let [s0, s1] = t
-            .ends
-            .map(|(end, posed)| self.end_slack_mm(t.side, end, posed, hole, p));
-        if s0 < 0.0 || s1 < 0.0 {
-            return Ok(true);
-        }
-        if s0 + s1 >= t.travel_mm {
-            return Ok(false);
-        }
-        if model.boxes_apart(t.fine(model, self.step_mm, counts)?, boxes) {
-            return Ok(false);
-        }
-        if self.pruning == Pruning::Coarse
-            && let Some(c) = self.bisect(t, p, boxes)?
-        {
-            return Ok(c);
-        }
-        counts.motion_checks += 1;
-        let m = model.motion_vs_boom(t.side, &t.from, &t.to, p, self.step_mm)?;
-        Ok(!m.is_clear())
+        let ends = [0, 1].map(|e| self.end_slack_mm(t.mv.side, t.holes[e], &t.mv.ends[e], hole, p));
+        let had_fine = t.mv.has_fine();
+        let (clash, by) = move_vs_standing(
+            self.model,
+            self.step_mm,
+            self.pruning == Pruning::Coarse,
+            &mut t.mv,
+            ends,
+            p,
+            boxes,
+        )?;
+        counts.fine_boxes += usize::from(!had_fine && t.mv.has_fine());
+        counts.motion_checks += usize::from(by == DecidedBy::Motion);
+        Ok(clash)
     }
 
-    /// Whether two transits (left `t`, right `u`) conflict.
+    /// Whether two transits (left `t`, right `u`) conflict: the timeline's rule, their swept
+    /// boxes not apart.
     fn transit_vs_transit(
         &self,
-        t: &mut Move,
-        u: &mut Move,
+        t: &mut Transit,
+        u: &mut Transit,
         counts: &mut TransitCounts,
     ) -> Result<bool, ClearanceError> {
-        // The timeline's rule: the two moves' swept boxes not apart.
         let (model, step) = (self.model, self.step_mm);
-        let tf = *t.fine(model, step, counts)?;
-        Ok(!model.boxes_apart(&tf, u.fine(model, step, counts)?))
+        counts.fine_boxes += usize::from(!t.mv.has_fine()) + usize::from(!u.mv.has_fine());
+        let tf = *t.mv.fine(model, step)?;
+        Ok(!model.boxes_apart(&tf, u.mv.fine(model, step)?))
     }
 
     /// The slack of a move's end (`end`: hole, or park with solids `posed`) on the `side`
@@ -373,104 +274,5 @@ impl Ctx<'_> {
             }
             _ => measure(),
         }
-    }
-
-    /// Certificates 3 and 4 inside the move, solid pair by solid pair: bisects [0, 1] at
-    /// dyadic t (solids cached per move), until a measured slack below −1e-6 mm at a piece's
-    /// end (`Some(true)`), every pair cleared on every piece (`Some(false)`), or a piece too
-    /// short to split (`None`: undecided). A pair is cleared on a piece when its signed
-    /// distance at one end, less the piece's vertex displacement D and deviation, or the gap of
-    /// its boxes (the ends' union grown by the deviation) to the stay's, is at least its
-    /// margin + step/2 + 1e-6 mm (module docs); the distance is the bounding capsules' when
-    /// that suffices, else measured. A pair cleared on a piece stays cleared on its parts.
-    fn bisect(
-        &self,
-        t: &mut Move,
-        other: &PosedBoom,
-        other_boxes: &BoomBoxes,
-    ) -> Result<Option<bool>, ClearanceError> {
-        let need = self.step_mm / 2.0 + TOL_MM;
-        let least_mm = self.step_mm / 4.0;
-        let m = self.model.margins();
-        let margin = |i: usize, j: usize| {
-            if i == 0 && j == 0 {
-                m.arm_to_arm_mm
-            } else {
-                m.boom_to_boom_mm
-            }
-        };
-        let full = 1u64 << MAX_LEVEL;
-        // Capsule lower bounds and measured distances, by (end, solid pair).
-        let mut capsule: HashMap<u64, f64, Mix> = HashMap::default();
-        let mut exact: HashMap<u64, f64, Mix> = HashMap::default();
-        // (level, index, pairs still to clear as a bit mask): the piece [i, i+1] / 2^level.
-        // From the coarse grid's pieces (its solids are computed): coarser ones rarely clear.
-        let g0 = t.grid(self.model, self.step_mm, 0)?.level;
-        let mut stack: Vec<(u32, u64, u16)> =
-            (0..1u64 << g0).rev().map(|i| (g0, i, u16::MAX)).collect();
-        while let Some((level, i, mut active)) = stack.pop() {
-            let dt = t_piece(level);
-            let dev = deviation_mm(t.travel_mm, t.accel_mm, dt);
-            let ends = [i << (MAX_LEVEL - level), (i + 1) << (MAX_LEVEL - level)];
-            for k in ends {
-                if k != 0 && k != full {
-                    t.at_key(self.model, k)?;
-                }
-            }
-            let (Some((pa, ba)), Some((pb, bb))) = (t.posed(ends[0]), t.posed(ends[1])) else {
-                return Ok(None);
-            };
-            let mut shift = [f64::NAN; 4];
-            for bit in 0..16 {
-                if active & (1 << bit) == 0 {
-                    continue;
-                }
-                let (si, sj) = (bit / 4, bit % 4);
-                // The piece's boxes: the ends' union grown by the deviation.
-                let piece = ba.boxes[si].union(&bb.boxes[si]).inflated(dev);
-                if piece.gap_mm(&other_boxes.boxes[sj]) >= need + margin(si, sj) {
-                    active &= !(1 << bit);
-                    continue;
-                }
-                if shift[si].is_nan() {
-                    shift[si] = vertex_shift_mm(pa, pb, si);
-                }
-                let req = need + margin(si, sj) + shift[si] + dev;
-                let o = &other.solids()[sj];
-                let ends = [(ends[0], pa), (ends[1], pb)];
-                let key = |end: u64| (end << 4) | bit as u64;
-                let cleared = ends.iter().any(|&(end, p)| {
-                    *capsule
-                        .entry(key(end))
-                        .or_insert_with(|| p.solids()[si].distance_lower_bound(o))
-                        >= req
-                });
-                if cleared {
-                    active &= !(1 << bit);
-                    continue;
-                }
-                for (end, p) in ends {
-                    let d = *exact
-                        .entry(key(end))
-                        .or_insert_with(|| p.solids()[si].signed_distance(o));
-                    if d - margin(si, sj) < -TOL_MM {
-                        return Ok(Some(true));
-                    }
-                    if d >= req {
-                        active &= !(1 << bit);
-                        break;
-                    }
-                }
-            }
-            if active == 0 {
-                continue;
-            }
-            if t.travel_mm * dt <= least_mm || level >= MAX_LEVEL {
-                return Ok(None);
-            }
-            stack.push((level + 1, 2 * i + 1, active));
-            stack.push((level + 1, 2 * i, active));
-        }
-        Ok(Some(false))
     }
 }

@@ -6,10 +6,13 @@
 //! of two; [`boom_solids`] places a boom's solids along its D-H chain; [`rock`] is the tunnel
 //! as half-spaces; [`model`] runs the static queries for one carriage pose; [`motion`]
 //! checks a move by conservative sampling in joint space; [`sweep`] boxes solids at a
-//! configuration and over a move for conservative pruning. A clearance violation is an
+//! configuration and over a move for conservative pruning; [`swept`] keeps a move with its
+//! bounds and what has been posed along it, and [`certify`] decides a move against a
+//! standing boom with certificates before the motion check. A clearance violation is an
 //! outcome ([`Clearance::is_clear`]), never an error; [`ClearanceError`] is for bad input.
 
 pub mod boom_solids;
+pub mod certify;
 pub mod geometry;
 pub mod model;
 pub mod motion;
@@ -17,8 +20,10 @@ pub mod name;
 pub mod rock;
 mod solid;
 pub mod sweep;
+pub mod swept;
 
 pub use boom_solids::PosedBoom;
+pub use certify::{DecidedBy, move_vs_standing};
 pub use geometry::{
     BoomSolidsGeometry, CarriageBodyGeometry, ClearanceGeometry, DrillGeometry, FeedGeometry,
     Margins,
@@ -28,6 +33,7 @@ pub use motion::{DEFAULT_MOTION_STEP_MM, MotionBound, MotionClearance};
 pub use name::{BoomPart, RockSurface, SolidName};
 pub use rock::{ARCH_CHORDS, FacePlane};
 pub use sweep::{Aabb, BoomBoxes};
+pub use swept::SweptMove;
 
 /// Why a clearance model or query could not be set up.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

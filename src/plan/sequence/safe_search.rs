@@ -85,6 +85,20 @@ pub fn chains_of(p: &Problem, orders: &[Vec<usize>; BOOMS]) -> [BoomChain; BOOMS
     })
 }
 
+/// Each boom's finish without any wait: its moves up to the last hole and its drilling, s.
+/// A lower bound on the walk's finishes.
+pub fn chain_floor_s(chains: &[BoomChain; BOOMS]) -> [f64; BOOMS] {
+    std::array::from_fn(|k| {
+        let c = &chains[k];
+        let m = c.holes();
+        if m == 0 {
+            0.0
+        } else {
+            c.drill_s.iter().sum::<f64>() + c.transit_s[..m].iter().sum::<f64>()
+        }
+    })
+}
+
 /// A candidate's safe cost.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SafeCost {
@@ -105,6 +119,23 @@ impl SafeCost {
         makespan_s: f64::INFINITY,
         finish_s: [f64::INFINITY; BOOMS],
     };
+
+    /// Whether no cost with `bad_moves` and finishes at least `floor_s` (each boom's chain
+    /// without waits, [`chain_floor_s`]) can be [`Self::better_than`] `self`: the walk
+    /// only adds waits, so its finishes are at least the floors. Such a candidate need not
+    /// be walked; the verdict is the walk's, so the search takes the same path.
+    pub fn beats_any(&self, bad_moves: usize, floor_s: [f64; BOOMS]) -> bool {
+        if bad_moves != self.bad_moves {
+            return bad_moves > self.bad_moves;
+        }
+        if !self.parks_enforced || !self.makespan_s.is_finite() {
+            // A candidate that enforces the parks would be better whatever its makespan.
+            return false;
+        }
+        let (mk, sum) = (floor_s[0].max(floor_s[1]), floor_s[0] + floor_s[1]);
+        let self_sum = self.finish_s[0] + self.finish_s[1];
+        !(mk < self.makespan_s - EPS_S || (mk <= self.makespan_s + EPS_S && sum < self_sum - EPS_S))
+    }
 
     /// The search's objective: fewest bad moves first, then parks enforced, then the
     /// makespan, then the sum of finishes.
@@ -169,6 +200,9 @@ pub struct SafeSearchStats {
     pub passes: usize,
     /// Candidates timed.
     pub evaluations: usize,
+    /// Of those, the ones rejected without a walk: even without waits they could not beat
+    /// the incumbent ([`SafeCost::beats_any`]).
+    pub floored: usize,
     /// Of those, the ones that passed the screening and were timed exactly.
     pub exact: usize,
     /// Moves accepted.
@@ -212,16 +246,16 @@ pub fn improve_safe<C: ChainConflicts>(
             })
             .product()
     };
-    let mut eval = |o: &[Vec<usize>; BOOMS], exact: bool| {
-        let chains = chains_of(p, o);
-        let mut table = conflicts.table(o, &chains, exact)?;
-        let mut cost = walk_cost(&chains, &mut table);
-        cost.bad_moves = conflicts.bad_moves(o);
-        Ok::<SafeCost, C::Error>(cost)
-    };
+    let eval =
+        |conflicts: &mut C, o: &[Vec<usize>; BOOMS], chains: &[BoomChain; BOOMS], exact: bool| {
+            let mut table = conflicts.table(o, chains, exact)?;
+            let mut cost = walk_cost(chains, &mut table);
+            cost.bad_moves = conflicts.bad_moves(o);
+            Ok::<SafeCost, C::Error>(cost)
+        };
     stats.evaluations += 1;
     stats.cells += cells(orders);
-    let mut best = eval(orders, true)?;
+    let mut best = eval(conflicts, orders, &chains_of(p, orders), true)?;
     let near = near_lists(p, limits.neighbours);
     loop {
         stats.passes += 1;
@@ -233,14 +267,20 @@ pub fn improve_safe<C: ChainConflicts>(
                     return Ok((best, stats));
                 }
                 stats.evaluations += 1;
+                // Chains without waits that cannot beat the incumbent need no walk.
+                let chains = chains_of(p, &cand);
+                if best.beats_any(conflicts.bad_moves(&cand), chain_floor_s(&chains)) {
+                    stats.floored += 1;
+                    continue;
+                }
                 stats.cells += cells(&cand);
                 // Screen with what is known (unknown pairs clear), then decide exactly.
-                if !eval(&cand, false)?.better_than(&best) {
+                if !eval(conflicts, &cand, &chains, false)?.better_than(&best) {
                     continue;
                 }
                 stats.exact += 1;
                 stats.cells += cells(&cand);
-                let c = eval(&cand, true)?;
+                let c = eval(conflicts, &cand, &chains, true)?;
                 if c.better_than(&best) {
                     best = c;
                     *orders = cand;

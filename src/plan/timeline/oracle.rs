@@ -7,26 +7,27 @@
 //! - standing against standing: a hole against a hole is the clearance stage's exact
 //!   boom-to-boom conflict; a park against a hole or a park is the exact distance between
 //!   the two configurations, computed up front;
-//! - a move against standing: a conflict when an end of the move already clashes; clear when
-//!   the ends' slacks add up to the move's travel bound M (the slack changes by at most M
-//!   over the move), or when the move's swept boxes ([`BoomBoxes`], conservative) are a
-//!   margin away from the standing configuration's boxes; otherwise the certified
-//!   conservative sampling of [`ClearanceModel::motion_vs_boom`] decides;
+//! - a move against standing: [`move_vs_standing`], the rule the what-if applies too: a
+//!   conflict when an end of the move already clashes; clear when the ends' slacks add up to
+//!   the move's travel bound M, or when the move's swept boxes are a margin away from the
+//!   standing configuration's boxes; else certificates from a bisection of the move that
+//!   each imply the motion check's verdict, and only where they cannot decide, the certified
+//!   conservative sampling of [`ClearanceModel::motion_vs_boom`];
 //! - a move against a move: their swept boxes apart, else a conflict. Conservative (the two
 //!   moves might not come close at the times they would overlap), and cheap: a move lasts
 //!   seconds, so keeping two moves apart in time costs little.
 //!
 //! Each new move is also checked once against rock and carriage ([`ClearanceModel::motion`]),
 //! which timing cannot fix, so that the search can avoid such moves. New moves of a table are
-//! boxed and checked, and their unknown pairs settled, on both cores (rayon); the results do
-//! not depend on the thread count.
+//! boxed and checked, and their unknown pairs settled move by move (a move keeps the solids
+//! posed along it for every standing configuration it meets), on both cores (rayon); the
+//! results do not depend on the thread count.
 
 use std::collections::HashMap;
 
 use rayon::prelude::*;
 
-use super::super::clearance::sweep::TIMELINE_BOXES_STEP_MM;
-use super::super::clearance::{BoomBoxes, ClearanceModel, PosedBoom};
+use super::super::clearance::{BoomBoxes, ClearanceModel, PosedBoom, SweptMove, move_vs_standing};
 use super::super::pairs::Posed;
 use super::super::pipeline::PlanError;
 use super::super::sequence::events::{Activity, BoomChain};
@@ -50,11 +51,10 @@ pub(crate) enum Spot {
 struct Move {
     from: usize,
     to: usize,
-    /// M, the bound on any point's travel over the move, mm.
-    travel_mm: f64,
+    /// The move, its bounds and swept boxes (computed when the move is first seen).
+    swept: SweptMove,
     /// Whether the move keeps its margins to rock and carriage.
     rock_clear: bool,
-    boxes: BoomBoxes,
     /// Against the other boom standing at each spot: unknown, clear, conflict or pending.
     vs_stand: Vec<u8>,
     /// Left moves only: against each right move by id (grown on demand), as `vs_stand`.
@@ -78,9 +78,6 @@ pub(crate) struct ActivityClearance<'a> {
     /// Move-against-standing pairs settled.
     pub settled: usize,
 }
-
-/// Boom travel between the samples of a move's swept boxes, mm, at least.
-const BOXES_STEP_MM: f64 = TIMELINE_BOXES_STEP_MM;
 
 const UNKNOWN: u8 = 0;
 const CLEAR: u8 = 1;
@@ -193,33 +190,33 @@ impl<'a> ActivityClearance<'a> {
             });
         }
         let side = Side::BOTH[k];
-        let (model, step, q) = (self.model, self.step_mm, &self.q[k]);
-        let joints = |s: usize| {
-            q[s].ok_or_else(|| PlanError::Internal("scheduled hole without a target".into()))
+        let (model, step) = (self.model, self.step_mm);
+        let (q, poses) = (&self.q[k], &self.poses[k]);
+        let end = |s: usize| match (&q[s], &poses[s]) {
+            (Some(q), Some(p)) => Ok((q, p)),
+            _ => Err(PlanError::Internal(
+                "scheduled hole without a target".into(),
+            )),
         };
-        let boxed: Vec<Result<(BoomBoxes, bool), PlanError>> = new
+        let made: Vec<Result<(SweptMove, bool), PlanError>> = new
             .par_iter()
             .map(|&(f, t)| {
-                let (a, b) = (joints(f)?, joints(t)?);
-                let boxes = model.swept_boxes(side, &a, &b, step.max(BOXES_STEP_MM))?;
-                let rock_clear = model.motion(side, &a, &b, None, step)?.is_clear();
-                Ok((boxes, rock_clear))
+                let (a, b) = (end(f)?, end(t)?);
+                let mut swept = SweptMove::new(model, side, a, b);
+                swept.fine(model, step)?;
+                let rock_clear = model.motion(side, a.0, b.0, None, step)?.is_clear();
+                Ok((swept, rock_clear))
             })
             .collect();
-        for (key, found) in new.into_iter().zip(boxed) {
-            let (boxes, rock_clear) = found?;
+        for (key, found) in new.into_iter().zip(made) {
+            let (swept, rock_clear) = found?;
             let id = self.moves[k].len();
             self.ids[k].insert(key, id);
-            let travel_mm = match (self.q[k][key.0], self.q[k][key.1]) {
-                (Some(a), Some(b)) => self.model.travel_mm(side, &a, &b),
-                _ => f64::INFINITY,
-            };
             self.moves[k].push(Move {
                 from: key.0,
                 to: key.1,
-                travel_mm,
+                swept,
                 rock_clear,
-                boxes,
                 vs_stand: vec![UNKNOWN; n + 1],
                 vs_move: Vec::new(),
             });
@@ -227,9 +224,11 @@ impl<'a> ActivityClearance<'a> {
         Ok(out)
     }
 
-    /// Settles every unknown move-against-standing pair of the two chains' spots.
+    /// Settles every unknown move-against-standing pair of the two chains' spots, move by
+    /// move in parallel.
     fn settle(&mut self, spots: &[Vec<Spot>; BOOMS]) -> Result<(), PlanError> {
-        let mut todo: Vec<(usize, usize, usize)> = Vec::new();
+        let mut todo: [Vec<Vec<usize>>; BOOMS] =
+            std::array::from_fn(|k| vec![Vec::new(); self.moves[k].len()]);
         for k in 0..BOOMS {
             let o = 1 - k;
             for sp in &spots[k] {
@@ -239,63 +238,51 @@ impl<'a> ActivityClearance<'a> {
                         && self.moves[k][id].vs_stand[s] == UNKNOWN
                     {
                         self.moves[k][id].vs_stand[s] = PENDING;
-                        todo.push((k, id, s));
+                        todo[k][id].push(s);
                     }
                 }
             }
         }
-        let this = &*self;
-        let found: Vec<Result<bool, PlanError>> = todo
-            .par_iter()
-            .map(|&(k, id, s)| this.move_clashes(k, id, s))
-            .collect();
-        self.settled += todo.len();
-        for (&(k, id, s), clash) in todo.iter().zip(found) {
-            self.moves[k][id].vs_stand[s] = if clash? { CLASH } else { CLEAR };
+        self.settled += todo.iter().flatten().map(Vec::len).sum::<usize>();
+        let (model, step, w) = (self.model, self.step_mm, self.n + 1);
+        let (stand_slack, poses, boxes) = (&self.stand_slack, &self.poses, &self.boxes);
+        for k in 0..BOOMS {
+            let o = 1 - k;
+            // The slack of spot x of boom k against spot s of the other boom.
+            let slack = |x: usize, s: usize| {
+                if k == 0 {
+                    stand_slack[x * w + s]
+                } else {
+                    stand_slack[s * w + x]
+                }
+            };
+            self.moves[k]
+                .par_iter_mut()
+                .zip(todo[k].par_iter())
+                .filter(|(_, stands)| !stands.is_empty())
+                .try_for_each(|(mv, stands)| {
+                    for &s in stands {
+                        let (Some(other), Some(other_boxes)) = (&poses[o][s], &boxes[o][s]) else {
+                            return Err(PlanError::Internal(
+                                "a spot without a configuration".into(),
+                            ));
+                        };
+                        let ends = [slack(mv.from, s), slack(mv.to, s)];
+                        let (clash, _) = move_vs_standing(
+                            model,
+                            step,
+                            true,
+                            &mut mv.swept,
+                            ends,
+                            other,
+                            other_boxes,
+                        )?;
+                        mv.vs_stand[s] = if clash { CLASH } else { CLEAR };
+                    }
+                    Ok(())
+                })?;
         }
         Ok(())
-    }
-
-    /// Whether move `id` of boom `k` comes within the margin of the other boom at spot `s`:
-    /// at once when either end clashes (the ends are part of the move) or when the ends'
-    /// slacks exceed the move's travel bound M (the slack changes by at most M over the
-    /// whole move, see [`crate::plan::clearance`]'s motion docs, so it stays ≥ (s_a + s_b −
-    /// M) ÷ 2); else by the boxes, else by sampling.
-    fn move_clashes(&self, k: usize, id: usize, s: usize) -> Result<bool, PlanError> {
-        let o = 1 - k;
-        let mv = &self.moves[k][id];
-        let w = self.n + 1;
-        let end = |x: usize| {
-            if k == 0 {
-                self.stand_slack[x * w + s]
-            } else {
-                self.stand_slack[s * w + x]
-            }
-        };
-        let (sa, sb) = (end(mv.from), end(mv.to));
-        if sa < 0.0 || sb < 0.0 {
-            return Ok(true);
-        }
-        if sa + sb >= mv.travel_mm {
-            return Ok(false);
-        }
-        let (Some(other_boxes), Some(other)) = (&self.boxes[o][s], &self.poses[o][s]) else {
-            return Err(PlanError::Internal("a spot without a configuration".into()));
-        };
-        if self.model.boxes_apart(&mv.boxes, other_boxes) {
-            return Ok(false);
-        }
-        let joints = |s: usize| {
-            self.q[k][s].ok_or_else(|| PlanError::Internal("a move without joints".into()))
-        };
-        let motion = self.model.motion_vs_boom(
-            Side::BOTH[k],
-            &joints(mv.from)?,
-            &joints(mv.to)?,
-            other,
-            self.step_mm,
-        )?;
-        Ok(!motion.is_clear())
     }
 
     /// Whether the two activities conflict; with `exact` off, what is not known (a move
@@ -315,9 +302,14 @@ impl<'a> ActivityClearance<'a> {
                 if !exact {
                     return false;
                 }
-                let clash = !self
-                    .model
-                    .boxes_apart(&self.moves[0][a].boxes, &self.moves[1][b].boxes);
+                let clash = match (
+                    self.moves[0][a].swept.fine_boxes(),
+                    self.moves[1][b].swept.fine_boxes(),
+                ) {
+                    (Some(x), Some(y)) => !self.model.boxes_apart(x, y),
+                    // Every move is boxed when it is first seen; this only guards that.
+                    _ => true,
+                };
                 let row = &mut self.moves[0][a].vs_move;
                 if row.len() <= b {
                     row.resize(b + 1, UNKNOWN);

@@ -1,0 +1,226 @@
+//! Whether a move of one boom comes within the margin of the other boom standing still: the
+//! rule both the plan's timeline oracle and the what-if apply, with cheap certificates in
+//! front of the sampled motion check that each imply its verdict, so the answer is the
+//! motion check's whichever decides.
+//!
+//! The rules, in order ([`move_vs_standing`]):
+//! 1. an end of the move already breaks a margin: **conflict** (the ends are on the move);
+//! 2. the ends' slacks add up to at least the travel bound M: **clear** (the slack changes by
+//!    at most M over the move, so it stays ≥ (s_a + s_b − M) ÷ 2);
+//! 3. the move's swept boxes ([`SweptMove::fine`]) are apart from the standing boxes:
+//!    **clear**;
+//! 4. the bisection below decides, when it can;
+//! 5. else [`ClearanceModel::motion_vs_boom`]: a conflict unless it certifies the move clear.
+//!
+//! **The bisection** (rule 4) splits [0, 1] at dyadic t (solids cached on the move, shared by
+//! every standing configuration it meets), solid pair by solid pair (a pair cleared on a
+//! piece is cleared on its parts), from the move's coarse grid ([`SweptMove::grid`]):
+//! - *a configuration breaks the margin*: `motion_vs_boom` measures both ends, and its lower
+//!   bound on the slack over the move is a guarantee, so a configuration on the move with a
+//!   measured slack below −1e-6 mm makes it report the move unclear: **conflict**;
+//! - *far all along*: if the slack is at least step/2 + 1e-6 mm everywhere on the move,
+//!   `motion_vs_boom` reports it clear: its first sample is not below 0, and from a sample
+//!   with slack s its next one is max(step, s)/M further, so its bound between them,
+//!   (s + s' − M Δt)/2, is at least s'/2 when s ≥ step and (s + s' − step)/2 ≥ 0 otherwise.
+//!   On a piece, let D be the most any core vertex of the moving solid moved between the
+//!   piece's ends (measured). The solid is the hull of its vertices swept by a ball, so at
+//!   t_b it lies within D of itself at t_a (same barycentric weights, same ball offset), so
+//!   the hull of the two lies within D of either, and the solid over the piece within
+//!   D + deviation ([`super::swept`]) of either end. A pair is cleared on the piece when its
+//!   signed distance at one end (from the bounding capsules, when that is already enough,
+//!   else measured) less D and the deviation, or the gap of the piece's grown boxes to the
+//!   standing boxes, is at least its margin + step/2 + 1e-6 mm; **clear** once every pair is
+//!   cleared on every piece.
+//!
+//! What neither decides (a move that passes within about step/2 of the margin, where pieces
+//! become too short to split) goes to the motion check.
+
+use std::collections::HashMap;
+
+use super::ClearanceError;
+use super::boom_solids::PosedBoom;
+use super::model::ClearanceModel;
+use super::sweep::BoomBoxes;
+use super::swept::{MAX_LEVEL, SweptMove, deviation_mm, t_piece};
+
+/// Slack or gap tolerance of the certificates, mm.
+const TOL_MM: f64 = 1e-6;
+
+/// Which rule decided a move against a standing configuration.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DecidedBy {
+    /// An end breaks a margin (rule 1).
+    End,
+    /// The ends' slacks exceed the travel bound (rule 2).
+    Travel,
+    /// The swept boxes are apart (rule 3).
+    Boxes,
+    /// The bisection's certificates (rule 4).
+    Bisection,
+    /// The sampled motion check (rule 5).
+    Motion,
+}
+
+/// Whether `mv` comes within the margin of the other boom standing at `other` (exact boxes
+/// `other_boxes`), given the slacks of the move's ends against it (`end_slack_mm`, mm), and
+/// which rule said so. `step_mm` is the rig's motion step; `bisection` off skips rule 4 (the
+/// brute force the tests compare with).
+pub fn move_vs_standing(
+    model: &ClearanceModel,
+    step_mm: f64,
+    bisection: bool,
+    mv: &mut SweptMove,
+    end_slack_mm: [f64; 2],
+    other: &PosedBoom,
+    other_boxes: &BoomBoxes,
+) -> Result<(bool, DecidedBy), ClearanceError> {
+    let [s0, s1] = end_slack_mm;
+    if s0 < 0.0 || s1 < 0.0 {
+        return Ok((true, DecidedBy::End));
+    }
+    if s0 + s1 >= mv.travel_mm {
+        return Ok((false, DecidedBy::Travel));
+    }
+    if model.boxes_apart(mv.fine(model, step_mm)?, other_boxes) {
+        return Ok((false, DecidedBy::Boxes));
+    }
+    if bisection && let Some(c) = bisect(model, step_mm, mv, other, other_boxes)? {
+        return Ok((c, DecidedBy::Bisection));
+    }
+    let m = model.motion_vs_boom(mv.side, &mv.from, &mv.to, other, step_mm)?;
+    Ok((!m.is_clear(), DecidedBy::Motion))
+}
+
+/// The most any core vertex of solid `solid` moved from `a` to `b` (one boom at two
+/// configurations), mm.
+fn vertex_shift_mm(a: &PosedBoom, b: &PosedBoom, solid: usize) -> f64 {
+    let (va, n) = a.solids()[solid].core_vertices();
+    let (vb, _) = b.solids()[solid].core_vertices();
+    (0..n).map(|k| (vb[k] - va[k]).length()).fold(0.0, f64::max)
+}
+
+/// A cheap hash for the bisection's caches (keys are dyadic indices and pair bits).
+#[derive(Default, Clone, Copy)]
+struct Mix;
+
+/// [`Mix`]'s hasher: one multiply of the u64 key.
+#[derive(Default)]
+struct MixHasher(u64);
+
+impl std::hash::BuildHasher for Mix {
+    type Hasher = MixHasher;
+    fn build_hasher(&self) -> MixHasher {
+        MixHasher(0)
+    }
+}
+
+impl std::hash::Hasher for MixHasher {
+    fn finish(&self) -> u64 {
+        // The table picks buckets from the low bits; a product's low bits depend only on
+        // the key's low bits, so fold the high half down.
+        self.0 ^ (self.0 >> 32)
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = (self.0 ^ u64::from(b)).wrapping_mul(0x100_0000_01b3);
+        }
+    }
+    fn write_u64(&mut self, v: u64) {
+        self.0 = (self.0 ^ v).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+    }
+}
+
+/// Rule 4 (module docs): bisects [0, 1] at dyadic t until a measured slack below −1e-6 mm at
+/// a piece's end (`Some(true)`), every pair cleared on every piece (`Some(false)`), or a
+/// piece too short to split (`None`: undecided).
+fn bisect(
+    model: &ClearanceModel,
+    step_mm: f64,
+    t: &mut SweptMove,
+    other: &PosedBoom,
+    other_boxes: &BoomBoxes,
+) -> Result<Option<bool>, ClearanceError> {
+    let need = step_mm / 2.0 + TOL_MM;
+    let least_mm = step_mm / 4.0;
+    let m = model.margins();
+    let margin = |i: usize, j: usize| {
+        if i == 0 && j == 0 {
+            m.arm_to_arm_mm
+        } else {
+            m.boom_to_boom_mm
+        }
+    };
+    let full = 1u64 << MAX_LEVEL;
+    // Capsule lower bounds and measured distances, by (end, solid pair).
+    let mut capsule: HashMap<u64, f64, Mix> = HashMap::default();
+    let mut exact: HashMap<u64, f64, Mix> = HashMap::default();
+    // (level, index, pairs still to clear as a bit mask): the piece [i, i+1] / 2^level.
+    // From the coarse grid's pieces (its solids are computed): coarser ones rarely clear.
+    let g0 = t.grid(model)?;
+    let mut stack: Vec<(u32, u64, u16)> =
+        (0..1u64 << g0).rev().map(|i| (g0, i, u16::MAX)).collect();
+    while let Some((level, i, mut active)) = stack.pop() {
+        let dt = t_piece(level);
+        let dev = deviation_mm(t.travel_mm, t.accel_mm, dt);
+        let ends = [i << (MAX_LEVEL - level), (i + 1) << (MAX_LEVEL - level)];
+        for k in ends {
+            if k != 0 && k != full {
+                t.pose_at_key(model, k)?;
+            }
+        }
+        let (Some((pa, ba)), Some((pb, bb))) = (t.posed(ends[0]), t.posed(ends[1])) else {
+            return Ok(None);
+        };
+        let mut shift = [f64::NAN; 4];
+        for bit in 0..16 {
+            if active & (1 << bit) == 0 {
+                continue;
+            }
+            let (si, sj) = (bit / 4, bit % 4);
+            // The piece's boxes: the ends' union grown by the deviation.
+            let piece = ba.boxes[si].union(&bb.boxes[si]).inflated(dev);
+            if piece.gap_mm(&other_boxes.boxes[sj]) >= need + margin(si, sj) {
+                active &= !(1 << bit);
+                continue;
+            }
+            if shift[si].is_nan() {
+                shift[si] = vertex_shift_mm(pa, pb, si);
+            }
+            let req = need + margin(si, sj) + shift[si] + dev;
+            let o = &other.solids()[sj];
+            let ends = [(ends[0], pa), (ends[1], pb)];
+            let key = |end: u64| (end << 4) | bit as u64;
+            let cleared = ends.iter().any(|&(end, p)| {
+                *capsule
+                    .entry(key(end))
+                    .or_insert_with(|| p.solids()[si].distance_lower_bound(o))
+                    >= req
+            });
+            if cleared {
+                active &= !(1 << bit);
+                continue;
+            }
+            for (end, p) in ends {
+                let d = *exact
+                    .entry(key(end))
+                    .or_insert_with(|| p.solids()[si].signed_distance(o));
+                if d - margin(si, sj) < -TOL_MM {
+                    return Ok(Some(true));
+                }
+                if d >= req {
+                    active &= !(1 << bit);
+                    break;
+                }
+            }
+        }
+        if active == 0 {
+            continue;
+        }
+        if t.travel_mm * dt <= least_mm || level >= MAX_LEVEL {
+            return Ok(None);
+        }
+        stack.push((level + 1, 2 * i + 1, active));
+        stack.push((level + 1, 2 * i, active));
+    }
+    Ok(Some(false))
+}
