@@ -10,12 +10,12 @@
 use nalgebra::Vector3;
 use parry3d_f64::math::{Mat3, Pose as ParryPose, Rotation, Vector};
 use parry3d_f64::query::details::{
-    contact_support_map_support_map, distance_cuboid_cuboid, distance_segment_segment,
-    distance_support_map_support_map,
+    contact_support_map_support_map, distance_cuboid_cuboid, distance_support_map_support_map,
 };
 use parry3d_f64::shape::{Cuboid, Segment};
 
 use super::name::SolidName;
+use super::segment::segment_distance;
 use crate::kinematics::Pose;
 
 /// The convex core of a solid.
@@ -79,7 +79,7 @@ impl Solid {
 
     /// A lower bound on the signed distance to `other`, from the bounding capsules, mm.
     pub fn distance_lower_bound(&self, other: &Solid) -> f64 {
-        distance_segment_segment(&ParryPose::IDENTITY, &self.bound_axis, &other.bound_axis)
+        segment_distance(&self.bound_axis, &other.bound_axis)
             - self.bound_radius_mm
             - other.bound_radius_mm
     }
@@ -130,9 +130,7 @@ impl Solid {
 
 fn core_signed_distance(a: &Core, b: &Core) -> f64 {
     match (a, b) {
-        (Core::Segment(s1), Core::Segment(s2)) => {
-            distance_segment_segment(&ParryPose::IDENTITY, s1, s2)
-        }
+        (Core::Segment(s1), Core::Segment(s2)) => segment_distance(s1, s2),
         (Core::Cuboid(c1, p1, _), Core::Cuboid(c2, p2, _)) => {
             let pos12 = p1.inv_mul(p2);
             let d = distance_cuboid_cuboid(&pos12, c1, c2);

@@ -11,6 +11,7 @@ use super::events::{Activity, ActivityConflict, BoomChain};
 use super::model::BOOMS;
 
 const FREE: u8 = 0;
+/// 1, what [`ConflictTable::from_rows`] callers write.
 const HARD: u8 = 1;
 const PARK: u8 = 2;
 
@@ -58,6 +59,39 @@ impl ConflictTable {
         }
         ConflictTable {
             cols: acts[1],
+            cells,
+            enforce_parks: true,
+        }
+    }
+
+    /// The table of `chains` filled row by row: `fill(a, row)` sets `row[b]` to 1 where left
+    /// activity a clashes with right activity b (the row comes zeroed); cells where either
+    /// activity is a park become park cells. The same table as [`Self::from_fn`], for
+    /// callers that can fill a row faster than cell by cell.
+    pub fn from_rows(
+        chains: &[BoomChain; BOOMS],
+        mut fill: impl FnMut(usize, &mut [u8]),
+    ) -> ConflictTable {
+        let acts = [chains[0].activities(), chains[1].activities()];
+        let (rows, cols) = (acts[0], acts[1]);
+        let mut cells = vec![FREE; rows * cols];
+        for (a, row) in cells.chunks_mut(cols.max(1)).enumerate().take(rows) {
+            fill(a, row);
+            // 1 is HARD; what touches a park is a park cell.
+            let park = |c: &mut u8| {
+                if *c != FREE {
+                    *c = PARK;
+                }
+            };
+            if a == 0 || a + 1 == rows {
+                row.iter_mut().for_each(park);
+            } else {
+                row.first_mut().map(park);
+                row.last_mut().map(park);
+            }
+        }
+        ConflictTable {
+            cols,
             cells,
             enforce_parks: true,
         }

@@ -69,8 +69,13 @@ pub fn walk_table(chains: &[BoomChain; BOOMS], table: &ConflictTable) -> Option<
             };
             let m = chain.transit_s[(tr - 1) / 2];
             let mut t = start[k][j] + drill;
-            for b in 0..cur[o] {
+            // The other boom's activities end in order, so scanning back from the latest,
+            // none before one that ends by t can delay the step.
+            for b in (0..cur[o]).rev() {
                 let end = start[o][b + 1];
+                if end <= t {
+                    break;
+                }
                 if table.clash(k, tr, b) {
                     t = t.max(end);
                 }

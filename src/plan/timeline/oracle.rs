@@ -23,8 +23,6 @@
 //! posed along it for every standing configuration it meets), on both cores (rayon); the
 //! results do not depend on the thread count.
 
-use std::collections::HashMap;
-
 use rayon::prelude::*;
 
 use super::super::clearance::{BoomBoxes, ClearanceModel, PosedBoom, SweptMove, move_vs_standing};
@@ -61,6 +59,32 @@ struct Move {
     vs_move: Vec<u8>,
 }
 
+/// Move ids by (from spot, to spot), dense: spots are few (holes and the park).
+struct MoveIds {
+    spots: usize,
+    id: Vec<u32>,
+}
+
+impl MoveIds {
+    const NONE: u32 = u32::MAX;
+
+    fn new(spots: usize) -> MoveIds {
+        MoveIds {
+            spots,
+            id: vec![Self::NONE; spots * spots],
+        }
+    }
+
+    fn get(&self, (from, to): (usize, usize)) -> Option<usize> {
+        let id = self.id[from * self.spots + to];
+        (id != Self::NONE).then_some(id as usize)
+    }
+
+    fn insert(&mut self, (from, to): (usize, usize), id: usize) {
+        self.id[from * self.spots + to] = u32::try_from(id).unwrap_or(Self::NONE);
+    }
+}
+
 /// The cached conflicts of one plan.
 pub(crate) struct ActivityClearance<'a> {
     model: &'a ClearanceModel,
@@ -73,7 +97,8 @@ pub(crate) struct ActivityClearance<'a> {
     /// Left spot × right spot, standing against standing: the least distance less its
     /// margin, mm (infinite where a boom has no configuration).
     stand_slack: Vec<f64>,
-    ids: [HashMap<(usize, usize), usize>; BOOMS],
+    /// Move id by (from spot, to spot), per boom.
+    ids: [MoveIds; BOOMS],
     moves: [Vec<Move>; BOOMS],
     /// Move-against-standing pairs settled.
     pub settled: usize,
@@ -143,7 +168,7 @@ impl<'a> ActivityClearance<'a> {
             poses,
             boxes,
             stand_slack,
-            ids: [HashMap::new(), HashMap::new()],
+            ids: [MoveIds::new(w), MoveIds::new(w)],
             moves: [Vec::new(), Vec::new()],
             settled: 0,
         })
@@ -170,18 +195,18 @@ impl<'a> ActivityClearance<'a> {
                 Activity::Transit(i) => {
                     let from = if i == 0 { n } else { order[i - 1] };
                     let key = (from, spot_of(i));
-                    let next = self.ids[k].len() + new.len();
-                    let id = match self.ids[k].get(&key) {
-                        Some(&id) => id,
+                    let known = self.moves[k].len();
+                    let id = match self.ids[k].get(key) {
+                        Some(id) => id,
                         None if !exact => {
                             out.push(Spot::Unknown);
                             continue;
                         }
                         None => match new.iter().position(|x| *x == key) {
-                            Some(p) => self.ids[k].len() + p,
+                            Some(p) => known + p,
                             None => {
                                 new.push(key);
-                                next
+                                known + new.len() - 1
                             }
                         },
                     };
@@ -285,37 +310,64 @@ impl<'a> ActivityClearance<'a> {
         Ok(())
     }
 
-    /// Whether the two activities conflict; with `exact` off, what is not known (a move
-    /// not boxed yet, or a pair not settled) counts as clear.
-    fn clash(&mut self, left: Spot, right: Spot, exact: bool) -> bool {
-        let w = self.n + 1;
-        match (left, right) {
-            (Spot::Stand(l), Spot::Stand(r)) => self.stand_slack[l * w + r] < 0.0,
-            (Spot::Unknown, _) | (_, Spot::Unknown) => false,
-            (Spot::Move(id), Spot::Stand(r)) => self.moves[0][id].vs_stand[r] == CLASH,
-            (Spot::Stand(l), Spot::Move(id)) => self.moves[1][id].vs_stand[l] == CLASH,
-            (Spot::Move(a), Spot::Move(b)) => {
-                let known = self.moves[0][a].vs_move.get(b).copied().unwrap_or(UNKNOWN);
-                if known != UNKNOWN {
-                    return known == CLASH;
+    /// Settles every unknown move-against-move pair of the two chains' spots: their swept
+    /// boxes not apart is a conflict.
+    fn settle_move_pairs(&mut self, spots: &[Vec<Spot>; BOOMS]) {
+        let right: Vec<usize> = spots[1]
+            .iter()
+            .filter_map(|s| match s {
+                Spot::Move(id) => Some(*id),
+                _ => None,
+            })
+            .collect();
+        let (model, moves) = (self.model, &mut self.moves);
+        let [left_moves, right_moves] = moves;
+        for sp in &spots[0] {
+            let Spot::Move(a) = *sp else { continue };
+            let mv = &mut left_moves[a];
+            for &b in &right {
+                if mv.vs_move.len() <= b {
+                    mv.vs_move.resize(b + 1, UNKNOWN);
                 }
-                if !exact {
-                    return false;
+                if mv.vs_move[b] != UNKNOWN {
+                    continue;
                 }
-                let clash = match (
-                    self.moves[0][a].swept.fine_boxes(),
-                    self.moves[1][b].swept.fine_boxes(),
-                ) {
-                    (Some(x), Some(y)) => !self.model.boxes_apart(x, y),
+                let clash = match (mv.swept.fine_boxes(), right_moves[b].swept.fine_boxes()) {
+                    (Some(x), Some(y)) => !model.boxes_apart(x, y),
                     // Every move is boxed when it is first seen; this only guards that.
                     _ => true,
                 };
-                let row = &mut self.moves[0][a].vs_move;
-                if row.len() <= b {
-                    row.resize(b + 1, UNKNOWN);
+                mv.vs_move[b] = if clash { CLASH } else { CLEAR };
+            }
+        }
+    }
+
+    /// Row `left` of a table against the right chain's spots `right`: 1 where they conflict.
+    /// What is not known (a move not boxed yet, or a pair not settled) counts as clear.
+    fn fill_row(&self, left: Spot, right: &[Spot], row: &mut [u8]) {
+        let w = self.n + 1;
+        match left {
+            Spot::Unknown => {}
+            Spot::Stand(l) => {
+                let slack = &self.stand_slack[l * w..(l + 1) * w];
+                let right_moves = &self.moves[1];
+                for (c, r) in row.iter_mut().zip(right) {
+                    *c = match *r {
+                        Spot::Stand(r) => u8::from(slack[r] < 0.0),
+                        Spot::Move(id) => u8::from(right_moves[id].vs_stand[l] == CLASH),
+                        Spot::Unknown => 0,
+                    };
                 }
-                row[b] = if clash { CLASH } else { CLEAR };
-                clash
+            }
+            Spot::Move(id) => {
+                let mv = &self.moves[0][id];
+                for (c, r) in row.iter_mut().zip(right) {
+                    *c = match *r {
+                        Spot::Stand(r) => u8::from(mv.vs_stand[r] == CLASH),
+                        Spot::Move(b) => u8::from(mv.vs_move.get(b) == Some(&CLASH)),
+                        Spot::Unknown => 0,
+                    };
+                }
             }
         }
     }
@@ -336,9 +388,11 @@ impl ChainConflicts for ActivityClearance<'_> {
         ];
         if exact {
             self.settle(&spots)?;
+            self.settle_move_pairs(&spots);
         }
-        Ok(ConflictTable::from_fn(chains, |a, b| {
-            self.clash(spots[0][a], spots[1][b], exact)
+        let this = &*self;
+        Ok(ConflictTable::from_rows(chains, |a, row| {
+            this.fill_row(spots[0][a], &spots[1], row);
         }))
     }
 
@@ -353,8 +407,8 @@ impl ChainConflicts for ActivityClearance<'_> {
                         let from = if i == 0 { n } else { o[i - 1] };
                         let to = if i == m { n } else { o[i] };
                         self.ids[k]
-                            .get(&(from, to))
-                            .is_some_and(|&id| !self.moves[k][id].rock_clear)
+                            .get((from, to))
+                            .is_some_and(|id| !self.moves[k][id].rock_clear)
                     })
                     .count()
             })
