@@ -125,6 +125,114 @@ impl ConflictTable {
     }
 }
 
+/// Cells of a progress grid asked one at a time, so that a caller can answer them lazily
+/// (and cache what it computes) rather than fill a whole table.
+pub trait Cells {
+    /// Whether left activity `a` and right activity `b` may not overlap; a cell where either
+    /// is a park counts only when `enforce_parks`.
+    fn clash(&mut self, a: usize, b: usize, enforce_parks: bool) -> bool;
+}
+
+impl Cells for &ConflictTable {
+    fn clash(&mut self, a: usize, b: usize, enforce_parks: bool) -> bool {
+        match self.cells[a * self.cols + b] {
+            FREE => false,
+            PARK => enforce_parks,
+            _ => true,
+        }
+    }
+}
+
+/// [`Finishable`] computed on demand: a cell's answer is found by a depth-first search
+/// through the same recurrence and kept, so a walk that stays on finishable ground asks for
+/// about as many cells as it takes steps rather than the whole grid.
+#[derive(Debug, Clone)]
+pub struct LazyFinishable {
+    /// Standing cells per boom (holes + 2).
+    n: [usize; BOOMS],
+    /// Per standing cell: 0 unknown, 1 finishable, 2 not.
+    memo: Vec<u8>,
+    /// Whether park cells count.
+    pub enforce_parks: bool,
+    stack: Vec<(usize, usize, u8)>,
+}
+
+impl LazyFinishable {
+    /// For chains whose last activities are `last`.
+    pub fn new(last: [usize; BOOMS], enforce_parks: bool) -> LazyFinishable {
+        let n = [last[0] / 2 + 1, last[1] / 2 + 1];
+        LazyFinishable {
+            n,
+            memo: vec![0; n[0] * n[1]],
+            enforce_parks,
+            stack: Vec::new(),
+        }
+    }
+
+    /// Whether the round can be finished with the booms standing at activities `cur`
+    /// (both even), asking `cells` for what it needs.
+    pub fn at(&mut self, cells: &mut impl Cells, cur: [usize; BOOMS]) -> bool {
+        const YES: u8 = 1;
+        const NO: u8 = 2;
+        let [na, nb] = self.n;
+        let enforce = self.enforce_parks;
+        let root = (cur[0] / 2, cur[1] / 2);
+        if self.memo[root.0 * nb + root.1] != 0 {
+            return self.memo[root.0 * nb + root.1] == YES;
+        }
+        // (ia, ib, next option to try: 0 the cell itself, 1 a left step, 2 a right step).
+        self.stack.clear();
+        self.stack.push((root.0, root.1, 0));
+        while let Some(&(ia, ib, option)) = self.stack.last() {
+            let here = ia * nb + ib;
+            if self.memo[here] != 0 {
+                self.stack.pop();
+                continue;
+            }
+            let (a, b) = (2 * ia, 2 * ib);
+            let verdict = match option {
+                0 if cells.clash(a, b, enforce) => Some(NO),
+                0 if ia + 1 == na && ib + 1 == nb => Some(YES),
+                0 => None,
+                1 if ia + 1 < na && !cells.clash(a + 1, b, enforce) => {
+                    match self.memo[(ia + 1) * nb + ib] {
+                        YES => Some(YES),
+                        NO => None,
+                        _ => {
+                            self.stack.push((ia + 1, ib, 0));
+                            continue;
+                        }
+                    }
+                }
+                1 => None,
+                2 if ib + 1 < nb && !cells.clash(a, b + 1, enforce) => {
+                    match self.memo[ia * nb + ib + 1] {
+                        YES => Some(YES),
+                        NO => Some(NO),
+                        _ => {
+                            self.stack.push((ia, ib + 1, 0));
+                            continue;
+                        }
+                    }
+                }
+                _ => Some(NO),
+            };
+            match verdict {
+                Some(v) => {
+                    self.memo[here] = v;
+                    self.stack.pop();
+                }
+                None => {
+                    if let Some(top) = self.stack.last_mut() {
+                        top.2 = option + 1;
+                    }
+                }
+            }
+        }
+        self.memo[root.0 * nb + root.1] == YES
+    }
+}
+
 /// Which standing cells of the progress grid the round can be finished from.
 #[derive(Debug, Clone)]
 pub struct Finishable {
@@ -186,6 +294,36 @@ mod tests {
         let mut lax = t.clone();
         lax.enforce_parks = false;
         assert!(Finishable::new(&lax, [6, 6]).at([6, 2]));
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn lazy_finishable_agrees_with_the_backward_pass(
+            holes in (0usize..6, 0usize..6),
+            density in 0.0f64..0.6,
+            seed in 0u64..u64::MAX,
+            enforce in proptest::bool::ANY,
+        ) {
+            let chains = [chain(holes.0), chain(holes.1)];
+            // A cheap deterministic hash of the cell decides whether it clashes.
+            let mut t = ConflictTable::from_fn(&chains, |a, b| {
+                let h = (seed ^ ((a as u64) << 32 | b as u64)).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+                ((h >> 11) as f64 / (1u64 << 53) as f64) < density
+            });
+            t.enforce_parks = enforce;
+            let last = [chains[0].activities() - 1, chains[1].activities() - 1];
+            let eager = Finishable::new(&t, last);
+            // Asked in both orders, so that answers come from the memo and from searches.
+            let (mut lazy, mut backwards) =
+                (LazyFinishable::new(last, enforce), LazyFinishable::new(last, enforce));
+            for a in (0..=last[0]).step_by(2) {
+                for b in (0..=last[1]).step_by(2) {
+                    proptest::prop_assert_eq!(lazy.at(&mut &t, [a, b]), eager.at([a, b]));
+                    let (ra, rb) = (last[0] - a, last[1] - b);
+                    proptest::prop_assert_eq!(backwards.at(&mut &t, [ra, rb]), eager.at([ra, rb]));
+                }
+            }
+        }
     }
 
     #[test]

@@ -37,10 +37,10 @@
 //! each hole on a boom that reaches it.
 
 use super::events::BoomChain;
-use super::grid::ConflictTable;
+use super::grid::{Cells, ConflictTable};
 use super::model::{BOOMS, Problem};
 use super::search::near_lists;
-use super::walk::walk_table;
+use super::walk::walk_cells;
 
 const EPS_S: f64 = 1e-9;
 
@@ -59,8 +59,25 @@ pub trait ChainConflicts {
     ) -> Result<ConflictTable, Self::Error>;
 
     /// How many moves of `orders` come too close to something timing cannot keep apart
-    /// (rock or carriage). Only moves already seen by an exact [`Self::table`] are counted.
+    /// (rock or carriage). Only moves already seen by an exact [`Self::table`] or
+    /// [`Self::cost`] are counted.
     fn bad_moves(&self, orders: &[Vec<usize>; BOOMS]) -> usize;
+
+    /// The walk's cost of `chains` (the chains of `orders`), bad moves included, with
+    /// [`Self::table`]'s meaning of `exact`. By default from the whole table; an
+    /// implementation may answer the cells the walk asks for on demand instead, with the
+    /// same result.
+    fn cost(
+        &mut self,
+        orders: &[Vec<usize>; BOOMS],
+        chains: &[BoomChain; BOOMS],
+        exact: bool,
+    ) -> Result<SafeCost, Self::Error> {
+        let mut table = self.table(orders, chains, exact)?;
+        let mut cost = walk_cost(chains, &mut table);
+        cost.bad_moves = self.bad_moves(orders);
+        Ok(cost)
+    }
 }
 
 /// The chains of `orders`: drill times, and moves from park, between holes and back to park.
@@ -156,11 +173,17 @@ impl SafeCost {
 }
 
 /// The walk's cost of `chains` under `table`: with the parks enforced if the round can be
-/// finished that way, else without.
+/// finished that way, else without (and `table.enforce_parks` set to whether they were).
 pub fn walk_cost(chains: &[BoomChain; BOOMS], table: &mut ConflictTable) -> SafeCost {
+    let cost = walk_cost_cells(chains, &mut &*table);
+    table.enforce_parks = cost.parks_enforced;
+    cost
+}
+
+/// [`walk_cost`] with the cells asked of `cells` as the walk needs them.
+pub fn walk_cost_cells(chains: &[BoomChain; BOOMS], cells: &mut impl Cells) -> SafeCost {
     for enforce in [true, false] {
-        table.enforce_parks = enforce;
-        if let Some(times) = walk_table(chains, table) {
+        if let Some(times) = walk_cells(chains, cells, enforce) {
             let finish_s: [f64; BOOMS] = std::array::from_fn(|k| {
                 let m = chains[k].holes();
                 if m == 0 {
@@ -186,11 +209,7 @@ pub fn safe_cost<C: ChainConflicts>(
     conflicts: &mut C,
     orders: &[Vec<usize>; BOOMS],
 ) -> Result<SafeCost, C::Error> {
-    let chains = chains_of(p, orders);
-    let mut table = conflicts.table(orders, &chains, true)?;
-    let mut cost = walk_cost(&chains, &mut table);
-    cost.bad_moves = conflicts.bad_moves(orders);
-    Ok(cost)
+    conflicts.cost(orders, &chains_of(p, orders), true)
 }
 
 /// What the search did.
@@ -246,13 +265,10 @@ pub fn improve_safe<C: ChainConflicts>(
             })
             .product()
     };
-    let eval =
-        |conflicts: &mut C, o: &[Vec<usize>; BOOMS], chains: &[BoomChain; BOOMS], exact: bool| {
-            let mut table = conflicts.table(o, chains, exact)?;
-            let mut cost = walk_cost(chains, &mut table);
-            cost.bad_moves = conflicts.bad_moves(o);
-            Ok::<SafeCost, C::Error>(cost)
-        };
+    let eval = |conflicts: &mut C,
+                o: &[Vec<usize>; BOOMS],
+                chains: &[BoomChain; BOOMS],
+                exact: bool| { conflicts.cost(o, chains, exact) };
     stats.evaluations += 1;
     stats.cells += cells(orders);
     let mut best = eval(conflicts, orders, &chains_of(p, orders), true)?;

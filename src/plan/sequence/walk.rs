@@ -21,7 +21,7 @@
 //! [`super::safe`] then takes the earliest times of that orientation and improves it.
 
 use super::events::{ActivityConflict, BoomChain};
-use super::grid::{ConflictTable, Finishable};
+use super::grid::{Cells, ConflictTable, LazyFinishable};
 use super::model::BOOMS;
 
 /// Walks the chains; `None` if the round cannot be finished from the start (both booms at
@@ -34,14 +34,33 @@ pub fn walk(
     walk_table(chains, &ConflictTable::new(acts, conflicts))
 }
 
-/// Walks the chains with the conflicts of `table`.
+/// Walks the chains with the conflicts of `table` (parks as its `enforce_parks` says).
 pub fn walk_table(chains: &[BoomChain; BOOMS], table: &ConflictTable) -> Option<[Vec<f64>; BOOMS]> {
+    walk_cells(chains, &mut &*table, table.enforce_parks)
+}
+
+/// Walks the chains asking `cells` for the conflicts it meets, with conflicts against a park
+/// counting when `enforce_parks`. Finishability is decided on demand
+/// ([`LazyFinishable`]), so a walk asks for a small part of the grid, not all of it.
+pub fn walk_cells<C: Cells>(
+    chains: &[BoomChain; BOOMS],
+    cells: &mut C,
+    enforce_parks: bool,
+) -> Option<[Vec<f64>; BOOMS]> {
     let acts = [chains[0].activities(), chains[1].activities()];
     let last = [acts[0] - 1, acts[1] - 1];
     let mut cur = [0usize; BOOMS];
     let mut start: [Vec<f64>; BOOMS] = [vec![0.0; acts[0]], vec![0.0; acts[1]]];
-    let finishable = Finishable::new(table, last);
-    if !finishable.at(cur) {
+    let mut finishable = LazyFinishable::new(last, enforce_parks);
+    // Activity x of boom k against activity y of the other boom.
+    let clash = |cells: &mut C, k: usize, x: usize, y: usize| {
+        if k == 0 {
+            cells.clash(x, y, enforce_parks)
+        } else {
+            cells.clash(y, x, enforce_parks)
+        }
+    };
+    if !finishable.at(cells, cur) {
         return None;
     }
     while cur[0] < last[0] || cur[1] < last[1] {
@@ -53,12 +72,12 @@ pub fn walk_table(chains: &[BoomChain; BOOMS], table: &ConflictTable) -> Option<
             }
             let o = 1 - k;
             let (tr, st) = (j + 1, j + 2);
-            if table.clash(k, tr, cur[o]) || table.clash(k, st, cur[o]) {
+            if clash(cells, k, tr, cur[o]) || clash(cells, k, st, cur[o]) {
                 continue;
             }
             let mut next = cur;
             next[k] = st;
-            if !finishable.at(next) {
+            if !finishable.at(cells, next) {
                 continue;
             }
             let chain = &chains[k];
@@ -76,10 +95,10 @@ pub fn walk_table(chains: &[BoomChain; BOOMS], table: &ConflictTable) -> Option<
                 if end <= t {
                     break;
                 }
-                if table.clash(k, tr, b) {
+                if clash(cells, k, tr, b) {
                     t = t.max(end);
                 }
-                if table.clash(k, st, b) {
+                if clash(cells, k, st, b) {
                     t = t.max(end - m);
                 }
             }

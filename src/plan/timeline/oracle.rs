@@ -29,9 +29,9 @@ use super::super::clearance::{BoomBoxes, ClearanceModel, PosedBoom, SweptMove, m
 use super::super::pairs::Posed;
 use super::super::pipeline::PlanError;
 use super::super::sequence::events::{Activity, BoomChain};
-use super::super::sequence::grid::ConflictTable;
+use super::super::sequence::grid::{Cells, ConflictTable};
 use super::super::sequence::model::BOOMS;
-use super::super::sequence::safe_search::ChainConflicts;
+use super::super::sequence::safe_search::{ChainConflicts, SafeCost, walk_cost_cells};
 use super::super::targets::Target;
 use crate::rig::{JointVector, Side};
 
@@ -342,33 +342,24 @@ impl<'a> ActivityClearance<'a> {
         }
     }
 
+    /// Whether spots `left` and `right` conflict, from what is known (unknown counts as
+    /// clear): what [`Self::fill_row`] writes for one cell.
+    fn known_clash(&self, left: Spot, right: Spot) -> bool {
+        let w = self.n + 1;
+        match (left, right) {
+            (Spot::Stand(l), Spot::Stand(r)) => self.stand_slack[l * w + r] < 0.0,
+            (Spot::Unknown, _) | (_, Spot::Unknown) => false,
+            (Spot::Move(id), Spot::Stand(r)) => self.moves[0][id].vs_stand[r] == CLASH,
+            (Spot::Stand(l), Spot::Move(id)) => self.moves[1][id].vs_stand[l] == CLASH,
+            (Spot::Move(a), Spot::Move(b)) => self.moves[0][a].vs_move.get(b) == Some(&CLASH),
+        }
+    }
+
     /// Row `left` of a table against the right chain's spots `right`: 1 where they conflict.
     /// What is not known (a move not boxed yet, or a pair not settled) counts as clear.
     fn fill_row(&self, left: Spot, right: &[Spot], row: &mut [u8]) {
-        let w = self.n + 1;
-        match left {
-            Spot::Unknown => {}
-            Spot::Stand(l) => {
-                let slack = &self.stand_slack[l * w..(l + 1) * w];
-                let right_moves = &self.moves[1];
-                for (c, r) in row.iter_mut().zip(right) {
-                    *c = match *r {
-                        Spot::Stand(r) => u8::from(slack[r] < 0.0),
-                        Spot::Move(id) => u8::from(right_moves[id].vs_stand[l] == CLASH),
-                        Spot::Unknown => 0,
-                    };
-                }
-            }
-            Spot::Move(id) => {
-                let mv = &self.moves[0][id];
-                for (c, r) in row.iter_mut().zip(right) {
-                    *c = match *r {
-                        Spot::Stand(r) => u8::from(mv.vs_stand[r] == CLASH),
-                        Spot::Move(b) => u8::from(mv.vs_move.get(b) == Some(&CLASH)),
-                        Spot::Unknown => 0,
-                    };
-                }
-            }
+        for (c, r) in row.iter_mut().zip(right) {
+            *c = u8::from(self.known_clash(left, *r));
         }
     }
 }
@@ -396,6 +387,33 @@ impl ChainConflicts for ActivityClearance<'_> {
         }))
     }
 
+    /// The walk asks for the cells it needs, answered from the cache (settled first, as for
+    /// [`Self::table`], when `exact`), rather than a whole table: the same cells, so the same
+    /// cost.
+    fn cost(
+        &mut self,
+        orders: &[Vec<usize>; BOOMS],
+        chains: &[BoomChain; BOOMS],
+        exact: bool,
+    ) -> Result<SafeCost, PlanError> {
+        let spots = [
+            self.spots(0, &orders[0], &chains[0], exact)?,
+            self.spots(1, &orders[1], &chains[1], exact)?,
+        ];
+        if exact {
+            self.settle(&spots)?;
+            self.settle_move_pairs(&spots);
+        }
+        let mut view = View {
+            oracle: self,
+            spots: &spots,
+            last: [chains[0].activities() - 1, chains[1].activities() - 1],
+        };
+        let mut cost = walk_cost_cells(chains, &mut view);
+        cost.bad_moves = self.bad_moves(orders);
+        Ok(cost)
+    }
+
     fn bad_moves(&self, orders: &[Vec<usize>; BOOMS]) -> usize {
         let n = self.n;
         (0..BOOMS)
@@ -413,5 +431,23 @@ impl ChainConflicts for ActivityClearance<'_> {
                     .count()
             })
             .sum()
+    }
+}
+
+/// One candidate's progress grid, cell by cell from the cache.
+struct View<'v, 'a> {
+    oracle: &'v ActivityClearance<'a>,
+    spots: &'v [Vec<Spot>; BOOMS],
+    /// Each chain's last activity (a park, as the first).
+    last: [usize; BOOMS],
+}
+
+impl Cells for View<'_, '_> {
+    fn clash(&mut self, a: usize, b: usize, enforce_parks: bool) -> bool {
+        let park = a == 0 || b == 0 || a == self.last[0] || b == self.last[1];
+        if park && !enforce_parks {
+            return false;
+        }
+        self.oracle.known_clash(self.spots[0][a], self.spots[1][b])
     }
 }
