@@ -24,7 +24,8 @@
 //! validator (whose 200 mm axis distance the 200- and 400-hole lattices do not meet); the
 //! smallest collar spacing is printed (about 150 mm at 400 holes).
 //!
-//! Run: `cargo bench --bench plan`.
+//! Run: `cargo bench --bench plan`; `JUMBO_BENCH_CASES=default,synthetic_400` keeps only the
+//! cases named.
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -726,6 +727,12 @@ fn bench(c: &mut Criterion) {
         cases.push((format!("synthetic_{n}"), pattern));
     }
 
+    // `JUMBO_BENCH_CASES=default,synthetic_400` keeps only the cases named (setup pass and
+    // criterion), to measure one row again.
+    if let Ok(keep) = std::env::var("JUMBO_BENCH_CASES") {
+        let keep: Vec<&str> = keep.split(',').map(str::trim).collect();
+        cases.retain(|(name, _)| keep.contains(&name.as_str()));
+    }
     let rows: Vec<Row> = cases
         .iter()
         .map(|(name, pattern)| measure(&paper, name, pattern, &park))

@@ -52,7 +52,7 @@ impl KBoom {
         // k holds parents weakly: `root` keeps every node alive until the chain holds them.
         let mut parent = root.clone();
         for joint in &boom.joints {
-            let link = kna::Isometry3::rotation(kna::Vector3::x() * joint.alpha_prev)
+            let link = kna::Isometry3::rotation(kna::Vector3::x() * joint.alpha_prev())
                 * kna::Isometry3::translation(joint.a_prev, 0.0, 0.0);
             let (origin, joint_type) = match joint.kind {
                 JointKind::Revolute { d } => (

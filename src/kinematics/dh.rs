@@ -12,12 +12,16 @@ pub fn link_transform(joint: &Joint, q: f64) -> Pose {
         JointKind::Revolute { d } => (q, d),
         JointKind::Prismatic { theta } => (theta, q),
     };
-    modified_dh(joint.alpha_prev, joint.a_prev, theta, d)
+    dh_matrix(joint.alpha_sin_cos(), joint.a_prev, theta, d)
 }
 
 /// The matrix of eq. (1) from its four parameters (radians, mm).
 pub fn modified_dh(alpha_prev: f64, a_prev: f64, theta: f64, d: f64) -> Pose {
-    let (sa, ca) = alpha_prev.sin_cos();
+    dh_matrix(alpha_prev.sin_cos(), a_prev, theta, d)
+}
+
+/// [`modified_dh`] with α_{i−1} given by its sine and cosine.
+fn dh_matrix((sa, ca): (f64, f64), a_prev: f64, theta: f64, d: f64) -> Pose {
     let (st, ct) = theta.sin_cos();
     let rot = Matrix3::new(ct, -st, 0.0, st * ca, ct * ca, -sa, st * sa, ct * sa, ca);
     let pos = Vector3::new(a_prev, -d * sa, d * ca);

@@ -82,8 +82,11 @@ pub struct Joint {
     pub name: String,
     /// Which variable moves.
     pub kind: JointKind,
-    /// α_{i−1}, radians.
-    pub alpha_prev: f64,
+    /// α_{i−1}, radians ([`Self::alpha_prev`]).
+    alpha_prev: f64,
+    /// sin α_{i−1} and cos α_{i−1}, computed once: forward kinematics needs them for every
+    /// link of every configuration.
+    alpha_sin_cos: (f64, f64),
     /// a_{i−1}, mm.
     pub a_prev: f64,
     /// Lower limit of the variable (internal unit).
@@ -96,6 +99,18 @@ pub struct Joint {
     pub reading_sign: f64,
     /// Joint value at a zero reading (internal unit).
     pub reading_offset: f64,
+}
+
+impl Joint {
+    /// α_{i−1}, radians.
+    pub fn alpha_prev(&self) -> f64 {
+        self.alpha_prev
+    }
+
+    /// (sin α_{i−1}, cos α_{i−1}).
+    pub fn alpha_sin_cos(&self) -> (f64, f64) {
+        self.alpha_sin_cos
+    }
 }
 
 impl Joint {
@@ -366,6 +381,7 @@ fn joint_from_file(side: Side, j: &JointFile) -> Result<Joint, RigError> {
         name: j.name.clone(),
         kind,
         alpha_prev: rad(j.alpha_prev_deg),
+        alpha_sin_cos: rad(j.alpha_prev_deg).sin_cos(),
         a_prev: j.a_prev_mm,
         min: conv(min),
         max: conv(max),

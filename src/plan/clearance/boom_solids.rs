@@ -15,7 +15,7 @@ use nalgebra::{Translation3, Vector3};
 use super::ClearanceError;
 use super::geometry::BoomSolidsGeometry;
 use super::name::{BoomPart, SolidName};
-use super::solid::Solid;
+use super::solid::{Solid, parry_rotation};
 use crate::kinematics::Pose;
 use crate::rig::{Boom, JointVector, Side};
 
@@ -52,11 +52,13 @@ impl PosedBoom {
         let r = geometry.arm_radius_mm;
         let f = &geometry.feed;
         let d = &geometry.drill;
+        // The feed's and the drill's boxes share the feed's rotation: convert it once.
+        let turn = parry_rotation(&feed_in_carriage);
         let feed_box = |name, front_behind_bit: f64| {
             let len = f.length_mm - front_behind_bit;
             let centre = Vector3::new(0.0, f.centre_y_mm, -(front_behind_bit + len / 2.0));
             let half = Vector3::new(f.width_mm / 2.0, f.height_mm / 2.0, len / 2.0);
-            Solid::cuboid(name, &placed(&feed_in_carriage, centre), half)
+            Solid::cuboid_turned(name, &placed(&feed_in_carriage, centre), turn, half)
         };
         let drill_centre = Vector3::new(
             0.0,
@@ -72,9 +74,10 @@ impl PosedBoom {
                 Solid::capsule(name(BoomPart::Arm), origin(1), origin(2), r),
                 Solid::capsule(name(BoomPart::Head), origin(3), origin(4), r),
                 feed_box(name(BoomPart::Feed), 0.0),
-                Solid::cuboid(
+                Solid::cuboid_turned(
                     name(BoomPart::Drill),
                     &placed(&feed_in_carriage, drill_centre),
+                    turn,
                     drill_half,
                 ),
             ],

@@ -55,7 +55,23 @@ impl Solid {
 
     /// A box of `half_extents_mm` centred at and aligned with `centre_pose` (query frame).
     pub fn cuboid(name: SolidName, centre_pose: &Pose, half_extents_mm: Vector3<f64>) -> Solid {
-        let pose = parry_pose(centre_pose);
+        Self::cuboid_turned(
+            name,
+            centre_pose,
+            parry_rotation(centre_pose),
+            half_extents_mm,
+        )
+    }
+
+    /// [`Self::cuboid`] with `centre_pose`'s rotation already converted ([`parry_rotation`]),
+    /// for boxes that share it.
+    pub fn cuboid_turned(
+        name: SolidName,
+        centre_pose: &Pose,
+        rotation: Rotation,
+        half_extents_mm: Vector3<f64>,
+    ) -> Solid {
+        let pose = ParryPose::from_parts(vector(&centre_pose.translation.vector), rotation);
         let half = vector(&half_extents_mm);
         let h = half_extents_mm;
         let (long, cross) = if h.x >= h.y && h.x >= h.z {
@@ -161,7 +177,13 @@ pub(crate) fn vector(v: &Vector3<f64>) -> Vector {
 }
 
 /// A nalgebra pose (rotation matrix + translation) as parry's (quaternion + translation).
+#[cfg(test)]
 pub(crate) fn parry_pose(pose: &Pose) -> ParryPose {
+    ParryPose::from_parts(vector(&pose.translation.vector), parry_rotation(pose))
+}
+
+/// A nalgebra pose's rotation matrix as parry's quaternion.
+pub(crate) fn parry_rotation(pose: &Pose) -> Rotation {
     let m = pose.rotation.matrix();
     // glam matrices are column-major.
     let cols = [
@@ -175,8 +197,7 @@ pub(crate) fn parry_pose(pose: &Pose) -> ParryPose {
         m[(1, 2)],
         m[(2, 2)],
     ];
-    let rotation = Rotation::from_mat3(&Mat3::from_cols_array(&cols));
-    ParryPose::from_parts(vector(&pose.translation.vector), rotation)
+    Rotation::from_mat3(&Mat3::from_cols_array(&cols))
 }
 
 #[cfg(test)]
