@@ -190,29 +190,29 @@ impl LazyFinishable {
                 continue;
             }
             let (a, b) = (2 * ia, 2 * ib);
+            // Try first the boom that is behind in its round: paths near the diagonal are
+            // the likely ones, and the walk's own path runs there.
+            let left_first = ia * nb <= ib * na;
             let verdict = match option {
                 0 if cells.clash(a, b, enforce) => Some(NO),
                 0 if ia + 1 == na && ib + 1 == nb => Some(YES),
                 0 => None,
-                1 if ia + 1 < na && !cells.clash(a + 1, b, enforce) => {
-                    match self.memo[(ia + 1) * nb + ib] {
-                        YES => Some(YES),
-                        NO => None,
-                        _ => {
-                            self.stack.push((ia + 1, ib, 0));
+                1 | 2 => {
+                    let left = (option == 1) == left_first;
+                    let next = if left {
+                        (ia + 1 < na && !cells.clash(a + 1, b, enforce)).then_some((ia + 1, ib))
+                    } else {
+                        (ib + 1 < nb && !cells.clash(a, b + 1, enforce)).then_some((ia, ib + 1))
+                    };
+                    match next.map(|(x, y)| (x, y, self.memo[x * nb + y])) {
+                        Some((_, _, YES)) => Some(YES),
+                        Some((x, y, 0)) => {
+                            self.stack.push((x, y, 0));
                             continue;
                         }
-                    }
-                }
-                1 => None,
-                2 if ib + 1 < nb && !cells.clash(a, b + 1, enforce) => {
-                    match self.memo[ia * nb + ib + 1] {
-                        YES => Some(YES),
-                        NO => Some(NO),
-                        _ => {
-                            self.stack.push((ia, ib + 1, 0));
-                            continue;
-                        }
+                        // Blocked, or leads nowhere: the other step, or none.
+                        _ if option == 1 => None,
+                        _ => Some(NO),
                     }
                 }
                 _ => Some(NO),

@@ -5,7 +5,8 @@
 //! Variables x = (t_e for every event of both chains, T). Constraints, all as A x ≤ b in the
 //! non-negative cone: t_0 ≥ 0 for each chain; t_{j+1} ≥ t_j at a park, t_{j+1} ≥ t_j + d_i
 //! at a stay, t_{j+1} − t_j = m_i exactly for a transit (two rows); for each conflict
-//! "X before Y", start(Y) ≥ end(X); T ≥ 0 and T ≥ the end of each boom's last drilling. Objective
+//! "X before Y", start(Y) ≥ end(X) (only the latest X per Y: the others are implied, since
+//! event times never decrease along a chain); T ≥ 0 and T ≥ the end of each boom's last drilling. Objective
 //! T + Σ t_e ÷ E. The feasible set is closed under taking the least element (all constraints
 //! are difference constraints), and every variable has a positive weight, so the optimum is
 //! that least element, which is what the label-correcting longest path computes.
@@ -66,6 +67,11 @@ pub fn check_safe_timing(
             row(&[(e(2 * m), 1.0), (t_col, -1.0)], -c.drill_s[m - 1]);
         }
     }
+    // Per (boom, activity) that must wait, the latest activity of the other boom it waits
+    // for: the earlier ones end no later (event times never decrease along a chain), so
+    // their rows are implied and left out. Same feasible set, far fewer rows.
+    let mut latest: [Vec<Option<usize>>; BOOMS] =
+        std::array::from_fn(|k| vec![None; chains[k].activities()]);
     for (x, &lf) in conflicts.iter().zip(left_first) {
         let (first, k1, second, k2) = if lf {
             (x.left, 0, x.right, 1)
@@ -78,10 +84,19 @@ pub fn check_safe_timing(
                 if lf { "left first" } else { "right first" }
             )));
         }
-        row(
-            &[(offset[k1] + first + 1, 1.0), (offset[k2] + second, -1.0)],
-            0.0,
-        );
+        let slot = &mut latest[k2][second];
+        *slot = Some(slot.map_or(first, |f| f.max(first)));
+    }
+    for k2 in 0..BOOMS {
+        let k1 = 1 - k2;
+        for (second, first) in latest[k2].iter().enumerate() {
+            if let Some(first) = first {
+                row(
+                    &[(offset[k1] + first + 1, 1.0), (offset[k2] + second, -1.0)],
+                    0.0,
+                );
+            }
+        }
     }
     let mut q = vec![1.0 / events as f64; events + 1];
     q[t_col] = 1.0;
