@@ -128,17 +128,21 @@ pub(crate) fn safe_timeline(
     slack_mm: &[Vec<f64>],
 ) -> Result<Result<Timeline, String>, PlanError> {
     let p = Problem::new(instance).map_err(|e| PlanError::Internal(e.to_string()))?;
-    let mut oracle = ActivityClearance::new(
-        model,
-        req.settings.motion_step_mm,
-        targets,
-        posed,
-        &req.park,
-        slack_mm,
-    )?;
+    let oracle = || {
+        ActivityClearance::new(
+            model,
+            req.settings.motion_step_mm,
+            targets,
+            posed,
+            &req.park,
+            slack_mm,
+        )
+    };
+    let (mut oracle, mut other_oracle) = (oracle()?, oracle()?);
     // Two starts: the drilling-only search's orders, and list scheduling that keeps each
     // boom's next hole clear of where the other stands. Each is searched with the full
-    // limits, sharing the cache, and the better result is kept.
+    // limits and its own cache, both at once (each search is deterministic, so the result
+    // does not depend on the thread count), and the better result is kept.
     let mut orders = schedule.sequence.orders.clone();
     let limits = SafeSearchLimits {
         neighbours: req.settings.search.neighbours,
@@ -149,12 +153,16 @@ pub(crate) fn safe_timeline(
     let (mut searched, mut search, mut from_apart) = (None, SafeSearchStats::default(), false);
     let mut other_search = SafeSearchStats::default();
     if limits.max_evaluations > 0 {
-        let (c, s) = improve_safe(&p, &mut oracle, &mut orders, limits)?;
         let mut apart = greedy_apart(&p);
-        let (ca, sa) = improve_safe(&p, &mut oracle, &mut apart, limits)?;
+        let (first, second) = rayon::join(
+            || improve_safe(&p, &mut oracle, &mut orders, limits),
+            || improve_safe(&p, &mut other_oracle, &mut apart, limits),
+        );
+        let ((c, s), (ca, sa)) = (first?, second?);
         from_apart = ca.better_than(&c);
         let (kept, other) = if from_apart {
             orders = apart;
+            std::mem::swap(&mut oracle, &mut other_oracle);
             ((ca, sa), s)
         } else {
             ((c, s), sa)
@@ -208,7 +216,7 @@ pub(crate) fn safe_timeline(
             searched_s: searched.map(|c| c.makespan_s),
             started_apart: from_apart,
             other_search,
-            pairs_checked: oracle.settled,
+            pairs_checked: oracle.settled + other_oracle.settled,
             safe: *safe,
             max_flips,
         }),
