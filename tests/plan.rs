@@ -173,7 +173,7 @@ fn dumped_problems_replay_to_the_same_answer() {
         o.into_iter().map(|(_, i)| i).collect::<Vec<_>>()
     });
     let p = jumbo::plan::sequence::model::Problem::new(&instance).unwrap();
-    let decoded = jumbo::plan::sequence::decode::Decoder::new(p.n).run(&p, &orders);
+    let decoded = jumbo::plan::sequence::decode::Decoder::new(&p).run(&p, &orders);
     assert!((decoded.makespan_s - plan.summary.drilling_apart_s).abs() < 1e-6);
     let timeline: jumbo::plan::sequence::safe::TimelineProblem = serde_json::from_str(
         &std::fs::read_to_string(dir.path().join("dump/timeline.json")).unwrap(),

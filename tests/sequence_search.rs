@@ -147,7 +147,7 @@ fn decoder_times_equal_the_longest_path_of_its_orientation() {
         let inst = synthetic(&spec(40, 300 + seed, 0.5, 0.1));
         let p = Problem::new(&inst).unwrap();
         let orders = jumbo::plan::sequence::construct::greedy(&p);
-        let mut dec = Decoder::new(p.n);
+        let mut dec = Decoder::new(&p);
         let d = dec.run(&p, &orders);
         let at = placement(&p, &orders).unwrap();
         let Timing::Feasible(t) = longest_path(&p, &orders, &at, &dec.left_first(&p)) else {

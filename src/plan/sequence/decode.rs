@@ -39,11 +39,18 @@ pub struct Decoder {
     boom: Vec<usize>,
     stamp: Vec<u32>,
     epoch: u32,
+    /// Left hole × right hole: whether they conflict.
+    pair: Vec<bool>,
 }
 
 impl Decoder {
-    /// Buffers for `n` holes.
-    pub fn new(n: usize) -> Decoder {
+    /// Buffers for the holes of `p`, and its conflicts as a table.
+    pub fn new(p: &Problem) -> Decoder {
+        let n = p.n;
+        let mut pair = vec![false; n * n];
+        for c in &p.conflicts {
+            pair[c.left * n + c.right] = true;
+        }
         Decoder {
             start_s: vec![f64::NAN; n],
             end_s: vec![0.0; n],
@@ -51,11 +58,18 @@ impl Decoder {
             boom: vec![0; n],
             stamp: vec![0; n],
             epoch: 0,
+            pair,
         }
     }
 
-    /// Decodes `orders` (each hole at most once, on a boom that reaches it).
+    /// Decodes `orders` (each hole at most once, on a boom that reaches it); `p` is the
+    /// problem the decoder was made for.
     pub fn run(&mut self, p: &Problem, orders: &[Vec<usize>; BOOMS]) -> Decoded {
+        debug_assert_eq!(
+            self.pair.len(),
+            p.n * p.n,
+            "a decoder is made for one problem"
+        );
         self.epoch = self.epoch.wrapping_add(1);
         if self.epoch == 0 {
             self.stamp.iter_mut().for_each(|s| *s = 0);
@@ -65,14 +79,19 @@ impl Decoder {
         let mut prev: [Option<usize>; BOOMS] = [None, None];
         let mut free_s = [0.0f64; BOOMS];
         let mut placed = 0;
+        // Each boom's next hole and its tentative start, kept up to date: a placement on the
+        // other boom can only delay it, by the placed hole's end if the two conflict.
+        let mut tentative: [Option<(usize, f64)>; BOOMS] = std::array::from_fn(|k| {
+            orders[k]
+                .first()
+                .map(|&h| (h, self.tentative_s(p, k, h, None, 0.0)))
+        });
         loop {
             let mut best: Option<(usize, usize, f64)> = None;
-            for k in 0..BOOMS {
-                let Some(&h) = orders[k].get(next[k]) else {
-                    continue;
-                };
-                let t = self.tentative_s(p, k, h, prev[k], free_s[k]);
-                if best.is_none_or(|(_, _, bt)| t < bt) {
+            for (k, slot) in tentative.iter().enumerate() {
+                if let Some((h, t)) = *slot
+                    && best.is_none_or(|(_, _, bt)| t < bt)
+                {
                     best = Some((k, h, t));
                 }
             }
@@ -87,6 +106,16 @@ impl Decoder {
             free_s[k] = end;
             prev[k] = Some(h);
             next[k] += 1;
+            tentative[k] = orders[k]
+                .get(next[k])
+                .map(|&g| (g, self.tentative_s(p, k, g, prev[k], free_s[k])));
+            let o = 1 - k;
+            if let Some((g, to)) = &mut tentative[o] {
+                let (l, r) = if o == 0 { (*g, h) } else { (h, *g) };
+                if self.pair[l * p.n + r] {
+                    *to = to.max(end);
+                }
+            }
         }
         Decoded {
             makespan_s: free_s[0].max(free_s[1]),

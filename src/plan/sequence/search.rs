@@ -71,7 +71,7 @@ pub fn improve(
     segment_max: usize,
     max_passes: usize,
 ) -> (Decoded, SearchStats) {
-    let mut dec = Decoder::new(p.n);
+    let mut dec = Decoder::new(p);
     let cost = dec.run(p, orders);
     let mut s = Search {
         p,

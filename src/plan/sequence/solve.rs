@@ -101,7 +101,7 @@ pub fn solve(instance: &Instance, settings: &SearchSettings) -> Result<Schedule,
     let p = Problem::new(instance)?;
     let bound = lower_bound(&p);
     let mut orders = greedy(&p);
-    let mut dec = Decoder::new(p.n);
+    let mut dec = Decoder::new(&p);
     let constructive_s = dec.run(&p, &orders).makespan_s;
     let (searched, stats) = improve(
         &p,

@@ -190,7 +190,7 @@ pub(crate) fn safe_timeline(
         max_flips,
     };
     let free = walk_cost(&chains, &mut ConflictTable::new(acts, &[]));
-    let drilling_apart_s = Decoder::new(p.n).run(&p, &orders).makespan_s;
+    let drilling_apart_s = Decoder::new(&p).run(&p, &orders).makespan_s;
     Ok(match safe_timing(&inp) {
         SafeOutcome::Timed(safe) => Ok(Timeline {
             lp: if req.settings.search.lp_check {
