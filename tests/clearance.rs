@@ -275,3 +275,49 @@ fn geometry_round_trips_through_ron_and_rejects_unknown_fields() {
     let typo = text.replacen("arm_radius_mm", "arm_radius", 1);
     assert!(ron::from_str::<ClearanceGeometry>(&typo).is_err());
 }
+
+#[test]
+fn swept_boxes_hold_every_configuration_of_the_move() {
+    use jumbo::plan::clearance::{BoomBoxes, SweptMove};
+    let s = paper_scene();
+    let m = model(&s, &ClearanceGeometry::paper());
+    // A fixed pseudo-random sequence of joint vectors inside the ranges.
+    let mut state = 0x2545_f491_4f6c_dd1du64;
+    let mut unit = || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut checked = 0;
+    for side in Side::BOTH {
+        let boom = s.rig.boom(side);
+        for _ in 0..40 {
+            let mut q = || -> JointVector {
+                std::array::from_fn(|i| {
+                    let j = &boom.joints[i];
+                    j.min + unit() * (j.max - j.min)
+                })
+            };
+            let (a, b) = (q(), q());
+            let (pa, pb) = (m.pose(side, &a).unwrap(), m.pose(side, &b).unwrap());
+            let mut mv = SweptMove::new(&m, side, (&a, &pa), (&b, &pb));
+            let fine = *mv.fine(&m, DEFAULT_MOTION_STEP_MM).unwrap();
+            for i in 0..=400 {
+                let t = i as f64 / 400.0;
+                let qt: JointVector = std::array::from_fn(|j| a[j] + t * (b[j] - a[j]));
+                let at = BoomBoxes::of(&m.pose(side, &qt).unwrap());
+                for (f, x) in fine.boxes.iter().zip(&at.boxes) {
+                    for k in 0..3 {
+                        assert!(
+                            f.min[k] <= x.min[k] + 1e-6 && x.max[k] <= f.max[k] + 1e-6,
+                            "{side} move at t = {t}: {x:?} outside {f:?}"
+                        );
+                    }
+                }
+                checked += 1;
+            }
+        }
+    }
+    assert_eq!(checked, 2 * 40 * 401);
+}

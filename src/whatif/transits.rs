@@ -5,10 +5,9 @@
 //! **What a conflict is**: exactly the timeline's rules (`plan::timeline::oracle`), for the
 //! chains of `plan::sequence::events`. A transit is the straight joint-space move q(t) =
 //! q_a + t (q_b − q_a) between two configurations (park or hole); its *fine boxes* are
-//! `ClearanceModel::swept_boxes` at the larger of the rig's `motion_step_mm` (`step`) and
-//! `clearance::sweep::TIMELINE_BOXES_STEP_MM`, the timeline's boxes. A transit and the other
-//! boom standing somewhere (a stay or its park) conflict when an end of the move already
-//! breaks a margin; not when the ends' slacks add up to the move's travel bound M (the slack
+//! `SweptMove::fine`, the timeline's swept boxes for the rig's `motion_step_mm` (`step`). A
+//! transit and the other boom standing somewhere (a stay or its park) conflict when an end
+//! of the move already breaks a margin; not when the ends' slacks add up to the move's travel bound M (the slack
 //! changes by at most M over the move); not when the fine boxes are apart from the
 //! standing configuration's exact boxes; else when `ClearanceModel::motion_vs_boom` does not
 //! certify the move clear. Two transits conflict when their fine boxes are not apart. Pairs

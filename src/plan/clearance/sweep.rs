@@ -3,11 +3,9 @@
 //!
 //! A [`BoomBoxes`] holds one axis-aligned box (in {C}) per solid (arm, head, feed, drill),
 //! from the solids' support functions, so it contains the solid exactly. A swept box set for
-//! the straight joint-space move from `from` to `to` is the union of the boxes at samples
-//! t_0 = 0 < … < t_n = 1 spaced so that no point of the solids travels more than `step_mm`
-//! between neighbours (the [`MotionBound`] M: t_{i+1} − t_i ≤ step_mm ÷ M), inflated by
-//! step_mm ÷ 2: a point at t between two samples is within M·min(t − t_i, t_{i+1} − t) ≤
-//! step_mm ÷ 2 of where it is at one of them, so the inflated union holds the whole sweep.
+//! a straight joint-space move is the union of such boxes at configurations along the move,
+//! grown by how far the solids can stray between them ([`super::SweptMove::fine`], whose
+//! module gives the bounds).
 //!
 //! Two box sets are *apart* when every solid pair's boxes are at least that pair's margin
 //! apart ([`ClearanceModel::boxes_apart`]); the gap between boxes is a lower bound on the
@@ -16,15 +14,14 @@
 
 use parry3d_f64::math::Vector;
 
-use super::ClearanceError;
 use super::boom_solids::PosedBoom;
 use super::model::ClearanceModel;
-use super::motion::MotionBound;
-use crate::rig::{JointVector, Side};
+use crate::rig::Side;
 
-/// Boom travel between the samples of the swept boxes the timeline prunes and decides
-/// move-against-move conflicts with, mm (at least; the rig's motion step if larger). The
-/// boxes are inflated by half of it, so coarse is cheap and still sound.
+/// Four times the deviation allowed for the swept boxes the timeline prunes and decides
+/// move-against-move conflicts with ([`super::SweptMove::fine`]), mm (at least; the rig's
+/// motion step if larger): the boxes are grown by at most a quarter of it, so they are cheap
+/// and still sound.
 pub const TIMELINE_BOXES_STEP_MM: f64 = 100.0;
 
 /// An axis-aligned box in {C}, mm.
@@ -88,7 +85,8 @@ impl BoomBoxes {
         }
     }
 
-    fn union(&self, other: &BoomBoxes) -> BoomBoxes {
+    /// Box by box, the smallest boxes holding both.
+    pub fn union(&self, other: &BoomBoxes) -> BoomBoxes {
         BoomBoxes {
             side: self.side,
             boxes: std::array::from_fn(|i| self.boxes[i].union(&other.boxes[i])),
@@ -97,37 +95,6 @@ impl BoomBoxes {
 }
 
 impl ClearanceModel {
-    /// Boxes holding the `side` boom's solids over the whole straight move `from` → `to`,
-    /// sampled every `step_mm` of travel (see the module docs for why this is conservative).
-    pub fn swept_boxes(
-        &self,
-        side: Side,
-        from: &JointVector,
-        to: &JointVector,
-        step_mm: f64,
-    ) -> Result<BoomBoxes, ClearanceError> {
-        if !(step_mm.is_finite() && step_mm > 0.0) {
-            return Err(ClearanceError::Step(step_mm));
-        }
-        let bound: &MotionBound = match side {
-            Side::Left => &self.bound_left,
-            Side::Right => &self.bound_right,
-        };
-        let travel = bound.travel_mm(from, to);
-        let samples = (travel / step_mm).ceil().max(1.0) as usize;
-        let mut out = BoomBoxes::of(&self.pose(side, from)?);
-        for i in 1..=samples {
-            let t = i as f64 / samples as f64;
-            let q: JointVector = std::array::from_fn(|j| from[j] + t * (to[j] - from[j]));
-            out = out.union(&BoomBoxes::of(&self.pose(side, &q)?));
-        }
-        let grow = if travel > 0.0 { step_mm / 2.0 } else { 0.0 };
-        Ok(BoomBoxes {
-            side,
-            boxes: out.boxes.map(|b| b.inflated(grow)),
-        })
-    }
-
     /// Whether every solid pair of `a` and `b` (boxes of the two booms) is at least its
     /// boom-to-boom margin apart, which proves that whatever the boxes hold keeps clear.
     pub fn boxes_apart(&self, a: &BoomBoxes, b: &BoomBoxes) -> bool {

@@ -157,16 +157,36 @@ impl SweptMove {
         self.fine.as_ref()
     }
 
-    /// The timeline's swept boxes ([`ClearanceModel::swept_boxes`] at the larger of
-    /// `step_mm` and [`TIMELINE_BOXES_STEP_MM`]), computed once.
+    /// The move's swept boxes, computed once: the union of the exact boxes at the ends of the
+    /// fewest dyadic pieces whose deviation ([`deviation_mm`]) is at most a quarter of the
+    /// larger of `step_mm` and [`TIMELINE_BOXES_STEP_MM`], grown by that deviation. They hold
+    /// the whole sweep (module docs), and their configurations are the ones the bisection
+    /// poses.
     pub fn fine(
         &mut self,
         model: &ClearanceModel,
         step_mm: f64,
     ) -> Result<&BoomBoxes, ClearanceError> {
         if self.fine.is_none() {
-            let step = step_mm.max(TIMELINE_BOXES_STEP_MM);
-            self.fine = Some(model.swept_boxes(self.side, &self.from, &self.to, step)?);
+            let most = step_mm.max(TIMELINE_BOXES_STEP_MM) / 4.0;
+            let deviation = |g: u32| deviation_mm(self.travel_mm, self.accel_mm, t_piece(g));
+            let mut g = 0;
+            while g < MAX_LEVEL && deviation(g) > most {
+                g += 1;
+            }
+            let grow = deviation(g);
+            let mut out = self.end_boxes[0].union(&self.end_boxes[1]);
+            for i in 1..1u64 << g {
+                let k = i << (MAX_LEVEL - g);
+                self.pose_at_key(model, k)?;
+                if let Some((_, b)) = self.posed(k) {
+                    out = out.union(b);
+                }
+            }
+            self.fine = Some(BoomBoxes {
+                side: self.side,
+                boxes: out.boxes.map(|b| b.inflated(grow)),
+            });
         }
         self.fine.as_ref().ok_or(ClearanceError::Step(step_mm))
     }
