@@ -76,20 +76,32 @@ pub fn solve_timing_lp(
             }
         }
     }
+    // Per hole that must wait, only the latest hole of the other boom it waits for: the
+    // earlier ones end no later (ends never decrease along a boom's order), so their rows are
+    // implied. Same feasible set, far fewer rows.
+    let mut latest: Vec<Option<(usize, usize)>> = vec![None; p.n];
     for (c, conflict) in p.conflicts.iter().enumerate() {
-        let active = conflict.left != conflict.right
-            && matches!(at[conflict.left], Some((0, _)))
-            && matches!(at[conflict.right], Some((1, _)));
-        if !active {
+        let (Some((0, _)), Some((1, _))) = (at[conflict.left], at[conflict.right]) else {
+            continue;
+        };
+        if conflict.left == conflict.right {
             continue;
         }
-        let (first, k_first, second) = if left_first.get(c).copied().unwrap_or(true) {
-            (conflict.left, 0, conflict.right)
+        let (first, second) = if left_first.get(c).copied().unwrap_or(true) {
+            (conflict.left, conflict.right)
         } else {
-            (conflict.right, 1, conflict.left)
+            (conflict.right, conflict.left)
         };
-        let d = p.drill_s[k_first][first];
-        row(&[(col[first], 1.0), (col[second], -1.0)], -d);
+        let pos = at[first].map_or(0, |(_, i)| i);
+        if latest[second].is_none_or(|(_, q)| pos > q) {
+            latest[second] = Some((first, pos));
+        }
+    }
+    for (second, first) in latest.iter().enumerate() {
+        if let (Some((first, _)), Some((k_second, _))) = (first, at[second]) {
+            let d = p.drill_s[1 - k_second][*first];
+            row(&[(col[*first], 1.0), (col[second], -1.0)], -d);
+        }
     }
     let mut q = vec![1.0 / m.max(1) as f64; m + 1];
     q[t_col] = 1.0;
