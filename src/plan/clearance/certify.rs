@@ -1,7 +1,8 @@
 //! Whether a move of one boom comes within the margin of the other boom standing still: the
-//! rule both the plan's timeline oracle and the what-if apply, with cheap certificates in
-//! front of the sampled motion check that each imply its verdict, so the answer is the
-//! motion check's whichever decides.
+//! rule both the plan's timeline oracle and the what-if apply. Rules 1 and 2 and the
+//! bisection give the sampled motion check's own verdict; rule 3 is a sound clear in its own
+//! right (boxes apart prove the slack ≥ 0 everywhere, though the check could still call a
+//! move with a slack below step/2 unclear). Only what none decides goes to the check.
 //!
 //! The rules, in order ([`move_vs_standing`]):
 //! 1. an end of the move already breaks a margin: **conflict** (the ends are on the move);

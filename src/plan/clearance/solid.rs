@@ -15,7 +15,7 @@ use parry3d_f64::query::details::{
 use parry3d_f64::shape::{Cuboid, Segment};
 
 use super::name::SolidName;
-use super::segment::segment_distance;
+use super::segment::{ROUNDING_MM, segment_distance};
 use crate::kinematics::Pose;
 
 /// The convex core of a solid.
@@ -93,9 +93,11 @@ impl Solid {
         }
     }
 
-    /// A lower bound on the signed distance to `other`, from the bounding capsules, mm.
+    /// A lower bound on the signed distance to `other`, from the bounding capsules, less a
+    /// margin for rounding ([`ROUNDING_MM`]), mm.
     pub fn distance_lower_bound(&self, other: &Solid) -> f64 {
         segment_distance(&self.bound_axis, &other.bound_axis)
+            - ROUNDING_MM
             - self.bound_radius_mm
             - other.bound_radius_mm
     }

@@ -128,14 +128,17 @@ fn bounding_capsules_never_exceed_the_distance() {
         120.0,
     );
     assert!(a.distance_lower_bound(&b) <= a.signed_distance(&b));
-    // A long box against another: the bound is the gap less the cross-section half-diagonals.
+    // A long box against another: the bound is the gap less the cross-section half-diagonals
+    // (and the allowance for rounding).
     let long = boxed(Vector3::zeros(), Vector3::new(2000.0, 150.0, 125.0));
     let other = boxed(
         Vector3::new(0.0, 1000.0, 0.0),
         Vector3::new(2000.0, 150.0, 125.0),
     );
     let lower = long.distance_lower_bound(&other);
-    assert!((lower - (1000.0 - 2.0 * 150f64.hypot(125.0))).abs() < 1e-9);
+    let expected =
+        1000.0 - 2.0 * 150f64.hypot(125.0) - crate::plan::clearance::segment::ROUNDING_MM;
+    assert!((lower - expected).abs() < 1e-9);
     assert!(lower <= long.signed_distance(&other));
 }
 

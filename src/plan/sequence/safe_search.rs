@@ -140,7 +140,9 @@ impl SafeCost {
     /// Whether no cost with `bad_moves` and finishes at least `floor_s` (each boom's chain
     /// without waits, [`chain_floor_s`]) can be [`Self::better_than`] `self`: the walk
     /// only adds waits, so its finishes are at least the floors. Such a candidate need not
-    /// be walked; the verdict is the walk's, so the search takes the same path.
+    /// be walked; the verdict is the walk's, so the search takes the same path (until a
+    /// limit stops it: a candidate dropped here costs no grid cells, so a search stopped by
+    /// `max_cells` now gets further).
     pub fn beats_any(&self, bad_moves: usize, floor_s: [f64; BOOMS]) -> bool {
         if bad_moves != self.bad_moves {
             return bad_moves > self.bad_moves;
@@ -149,7 +151,12 @@ impl SafeCost {
             // A candidate that enforces the parks would be better whatever its makespan.
             return false;
         }
-        let (mk, sum) = (floor_s[0].max(floor_s[1]), floor_s[0] + floor_s[1]);
+        // Less EPS_S: the floors add the durations in another order than the walk, so they
+        // may exceed its finishes by rounding.
+        let (mk, sum) = (
+            floor_s[0].max(floor_s[1]) - EPS_S,
+            floor_s[0] + floor_s[1] - EPS_S,
+        );
         let self_sum = self.finish_s[0] + self.finish_s[1];
         !(mk < self.makespan_s - EPS_S || (mk <= self.makespan_s + EPS_S && sum < self_sum - EPS_S))
     }

@@ -4,18 +4,20 @@
 //! ([`crate::plan::sequence::safe`]).
 //!
 //! Which pairs conflict is [`oracle`]'s: stays against stays exactly (the clearance stage),
-//! parks against stays and parks exactly; a move against a stay or a park is a conflict
-//! when an end already clashes, clear when the ends' slacks reach the move's travel bound
-//! or its swept boxes are apart, else decided by certified sampling; moves against moves
-//! conservatively by swept boxes.
+//! parks against stays and parks exactly; a move against a stay or a park by
+//! [`crate::plan::clearance::certify`] (an end that already clashes, the ends' slacks against
+//! the move's travel bound, the swept boxes, the bisection's certificates, and certified
+//! sampling only where they cannot decide); moves against moves conservatively by swept
+//! boxes.
 //!
 //! **Orders.** The sequencing stage's orders keep only drilling apart. The safe-timeline
 //! search ([`crate::plan::sequence::safe_search`]) improves them with the safe makespan as
 //! the objective (moves clear of rock first, then parks enforced), within the limits of the
 //! rig file's `planning.search`. It runs twice, from those orders and from list scheduling
 //! that keeps each boom's next hole clear of where the other stands
-//! ([`crate::plan::sequence::construct::greedy_apart`]), and the better result is kept; every
-//! candidate's conflicts come from one cache.
+//! ([`crate::plan::sequence::construct::greedy_apart`]), both at once, each with its own
+//! cache of conflicts (so neither depends on the other or on the thread count), and the
+//! better result is kept.
 //!
 //! **Parks.** A boom stands at park (its stow joints, or the laser alignment by default)
 //! before its first move and after its last. Conflicts with a park are enforced whenever the
@@ -96,7 +98,8 @@ pub struct Timeline {
     pub started_apart: bool,
     /// What the search from the other start did.
     pub other_search: SafeSearchStats,
-    /// Move-against-standing pairs whose clearance was settled (boxes or sampling).
+    /// Move-against-standing pairs settled, by any rule, summed over both search starts'
+    /// caches (a pair both settled counts twice).
     pub pairs_checked: usize,
     /// Clarabel's timing LP on the final orientation (`None` when `search.lp_check` is off).
     pub lp: Option<SafeLpCheck>,

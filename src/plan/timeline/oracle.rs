@@ -80,7 +80,11 @@ impl MoveIds {
         (id != Self::NONE).then_some(id as usize)
     }
 
+    /// Records move `id`. Ids count moves, fewer than spots², so they fit in u32 for any
+    /// round under 65,535 holes; one that did not would be left out and the move boxed
+    /// again when next met (same answers, more work).
     fn insert(&mut self, (from, to): (usize, usize), id: usize) {
+        debug_assert!(id < Self::NONE as usize, "move id {id} does not fit");
         self.id[from * self.spots + to] = u32::try_from(id).unwrap_or(Self::NONE);
     }
 }
