@@ -314,6 +314,24 @@ impl<'a> ActivityClearance<'a> {
         Ok(())
     }
 
+    /// The spots of both chains' activities; when `exact`, every pair among them settled.
+    fn chain_spots(
+        &mut self,
+        orders: &[Vec<usize>; BOOMS],
+        chains: &[BoomChain; BOOMS],
+        exact: bool,
+    ) -> Result<[Vec<Spot>; BOOMS], PlanError> {
+        let spots = [
+            self.spots(0, &orders[0], &chains[0], exact)?,
+            self.spots(1, &orders[1], &chains[1], exact)?,
+        ];
+        if exact {
+            self.settle(&spots)?;
+            self.settle_move_pairs(&spots);
+        }
+        Ok(spots)
+    }
+
     /// Settles every unknown move-against-move pair of the two chains' spots: their swept
     /// boxes not apart is a conflict.
     fn settle_move_pairs(&mut self, spots: &[Vec<Spot>; BOOMS]) {
@@ -377,14 +395,7 @@ impl ChainConflicts for ActivityClearance<'_> {
         chains: &[BoomChain; BOOMS],
         exact: bool,
     ) -> Result<ConflictTable, PlanError> {
-        let spots = [
-            self.spots(0, &orders[0], &chains[0], exact)?,
-            self.spots(1, &orders[1], &chains[1], exact)?,
-        ];
-        if exact {
-            self.settle(&spots)?;
-            self.settle_move_pairs(&spots);
-        }
+        let spots = self.chain_spots(orders, chains, exact)?;
         let this = &*self;
         Ok(ConflictTable::from_rows(chains, |a, row| {
             this.fill_row(spots[0][a], &spots[1], row);
@@ -400,14 +411,7 @@ impl ChainConflicts for ActivityClearance<'_> {
         chains: &[BoomChain; BOOMS],
         exact: bool,
     ) -> Result<SafeCost, PlanError> {
-        let spots = [
-            self.spots(0, &orders[0], &chains[0], exact)?,
-            self.spots(1, &orders[1], &chains[1], exact)?,
-        ];
-        if exact {
-            self.settle(&spots)?;
-            self.settle_move_pairs(&spots);
-        }
+        let spots = self.chain_spots(orders, chains, exact)?;
         let mut view = View {
             oracle: self,
             spots: &spots,
