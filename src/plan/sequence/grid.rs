@@ -1,7 +1,9 @@
 //! The progress grid of two chains (see [`super::events`]): cell (a, b) is the left boom at
 //! activity a while the right boom is at activity b. [`ConflictTable`] marks the cells whose
 //! two activities may not overlap, [`Finishable`] the standing cells (both booms at a park or
-//! a stay) from which the round can still be finished one step at a time.
+//! a stay) from which the round can still be finished one step at a time. [`Cells`] is a grid
+//! asked cell by cell (a table, or a cache that answers on demand), and [`LazyFinishable`]
+//! finds finishability for just the cells asked, with the same answers.
 //!
 //! A cell is marked *hard* (always kept apart) or *park* (one of the two is a park, kept
 //! apart only when the table enforces parks), so one table serves both policies of the

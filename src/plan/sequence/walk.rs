@@ -11,11 +11,12 @@
 //!
 //! A state is *finishable* when some sequence of unblocked steps leads from it to both booms
 //! back at their final parks: a monotone path through the grid that avoids the blocked
-//! steps. One backward pass over the grid decides this for every cell exactly (it is
-//! reachability in a DAG), so the rule is necessary as well as sufficient within the
-//! one-step-at-a-time model, unlike a witness that lets one boom finish while the other
-//! stands still. Only steps into finishable states are taken, so from a finishable start
-//! there is always a step. Among the allowed steps, the earliest goes (left on a tie).
+//! steps. It is reachability in a DAG, decided exactly (a backward pass over the whole grid,
+//! or on demand for the cells the walk asks, [`LazyFinishable`]), so the rule is necessary
+//! as well as sufficient within the one-step-at-a-time model, unlike a witness that lets one
+//! boom finish while the other stands still. Only steps into finishable states are taken,
+//! so from a finishable start there is always a step. Among the allowed steps, the earliest
+//! goes (left on a tie).
 //!
 //! Every conflicting pair is kept apart in the walk's times, so its orientation is feasible;
 //! [`super::safe`] then takes the earliest times of that orientation and improves it.
