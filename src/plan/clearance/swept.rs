@@ -131,7 +131,7 @@ impl SweptMove {
     }
 
     /// The level g of the coarse grid (posed once): 2^g pieces, g the least whose pieces
-    /// deviate at most [`GRID_MM`] from their ends' boxes (at most [`GRID_LEVELS`]).
+    /// deviate at most `GRID_MM` from their ends' boxes (at most `GRID_LEVELS`).
     pub fn grid(&mut self, model: &ClearanceModel) -> Result<u32, ClearanceError> {
         if let Some(g) = self.grid {
             return Ok(g);
