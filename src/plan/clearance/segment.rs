@@ -191,10 +191,11 @@ mod tests {
             let c = [0, 1, 2].map(|k| a[k] + offset[k] * 0.1 + u[k] * shift);
             let d = [0, 1, 2].map(|k| c[k] + (u[k] + tilt[k]) * len.1);
             let (p, q) = (seg(a, b), seg(c, d));
+            // Against the independent reference, not parry: parry's own routine overestimates
+            // nearly parallel pairs by up to the angle times the length (seen: 4.5e-5 mm).
             let ours = segment_distance(&p, &q);
-            prop_assert!((ours - parry(&p, &q)).abs() < 1e-6, "{} {}", ours, parry(&p, &q));
-            // Never above the true least distance by more than the capsule bound allows for.
             let truth = reference(&p, &q);
+            prop_assert!((ours - truth).abs() < 1e-6, "{} against {}", ours, truth);
             prop_assert!(ours <= truth + ROUNDING_MM, "{} above {}", ours, truth);
         }
     }
