@@ -28,7 +28,7 @@ use crate::plan::clearance::{ClearanceModel, PosedBoom};
 use crate::plan::collars::PlacedHole;
 use crate::plan::sequence::Conflict;
 use crate::plan::sequence::TimingSettings;
-use crate::plan::sequence::events::{Activity, ActivityConflict, BoomChain};
+use crate::plan::sequence::events::{ActivityConflict, BoomChain};
 use crate::plan::sequence::grid::{ConflictTable, Finishable};
 use crate::plan::sequence::safe::{SafeInput, SafeOutcome, SafeTimes, safe_timing};
 use crate::rig::{JointVector, Rig, Side};
@@ -213,11 +213,5 @@ fn activity_name(chain: &BoomChain, order: &[usize], holes: &[PlacedHole], j: us
             .and_then(|&h| holes.get(h))
             .map_or_else(|| "?".to_string(), |h| h.id.clone())
     };
-    match chain.activity(j) {
-        Activity::Park => "at park".to_string(),
-        Activity::Stay(i) => format!("at {}", id(i)),
-        Activity::Transit(0) => format!("moving park -> {}", id(0)),
-        Activity::Transit(i) if i == order.len() => format!("moving {} -> park", id(i - 1)),
-        Activity::Transit(i) => format!("moving {} -> {}", id(i - 1), id(i)),
-    }
+    chain.activity_label(j, order, id)
 }

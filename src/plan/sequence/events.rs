@@ -34,6 +34,23 @@ pub struct BoomChain {
 }
 
 impl BoomChain {
+    /// A readable name for activity `j` of the chain of `order`, with `id(i)` the name of
+    /// the hole at position i ("at park", "at C4", "moving C4 -> R1", ...).
+    pub fn activity_label(
+        &self,
+        j: usize,
+        order: &[usize],
+        id: impl Fn(usize) -> String,
+    ) -> String {
+        match self.activity(j) {
+            Activity::Park => "at park".to_string(),
+            Activity::Stay(i) => format!("at {}", id(i)),
+            Activity::Transit(0) => format!("moving park -> {}", id(0)),
+            Activity::Transit(i) if i == order.len() => format!("moving {} -> park", id(i - 1)),
+            Activity::Transit(i) => format!("moving {} -> {}", id(i - 1), id(i)),
+        }
+    }
+
     /// Holes in the chain.
     pub fn holes(&self) -> usize {
         self.drill_s.len()

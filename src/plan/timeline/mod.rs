@@ -294,11 +294,5 @@ pub(crate) fn activity_name(
     j: usize,
 ) -> String {
     let id = |i: usize| instance.holes[order[i]].id.clone();
-    match chain.activity(j) {
-        Activity::Park => "at park".to_string(),
-        Activity::Stay(i) => format!("at {}", id(i)),
-        Activity::Transit(0) => format!("moving park -> {}", id(0)),
-        Activity::Transit(i) if i == order.len() => format!("moving {} -> park", id(i - 1)),
-        Activity::Transit(i) => format!("moving {} -> {}", id(i - 1), id(i)),
-    }
+    chain.activity_label(j, order, id)
 }
