@@ -25,7 +25,8 @@
 //! smallest collar spacing is printed (about 150 mm at 400 holes).
 //!
 //! Run: `cargo bench --bench plan`; `JUMBO_BENCH_CASES=default,synthetic_400` keeps only the
-//! cases named.
+//! cases named, and `JUMBO_BENCH_PLANS=N` then only plans each of them N times (for a
+//! profiler).
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -732,6 +733,18 @@ fn bench(c: &mut Criterion) {
     if let Ok(keep) = std::env::var("JUMBO_BENCH_CASES") {
         let keep: Vec<&str> = keep.split(',').map(str::trim).collect();
         cases.retain(|(name, _)| keep.contains(&name.as_str()));
+    }
+    // `JUMBO_BENCH_PLANS=N` only plans each case N times, for a profiler.
+    if let Some(n) = std::env::var("JUMBO_BENCH_PLANS")
+        .ok()
+        .and_then(|v| v.parse::<usize>().ok())
+    {
+        for (_, pattern) in &cases {
+            for _ in 0..n {
+                black_box(paper.plan(pattern, &park));
+            }
+        }
+        return;
     }
     let rows: Vec<Row> = cases
         .iter()

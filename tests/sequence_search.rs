@@ -194,3 +194,77 @@ proptest! {
         prop_assert!(s.makespan_s >= s.lower_bound.best_s - 1e-9);
     }
 }
+
+/// A random relocation of one hole (to a boom that reaches it), from an xorshift stream.
+fn relocate_one(p: &Problem, orders: &mut [Vec<usize>; 2], state: &mut u64) {
+    let mut draw = |below: usize| {
+        *state ^= *state << 13;
+        *state ^= *state >> 7;
+        *state ^= *state << 17;
+        (*state % below.max(1) as u64) as usize
+    };
+    let total = orders[0].len() + orders[1].len();
+    if total == 0 {
+        return;
+    }
+    let at = draw(total);
+    let (k, i) = if at < orders[0].len() {
+        (0, at)
+    } else {
+        (1, at - orders[0].len())
+    };
+    let h = orders[k].remove(i);
+    let kk = if p.reaches(1 - k, h) && draw(2) == 1 {
+        1 - k
+    } else {
+        k
+    };
+    let to = draw(orders[kk].len() + 1);
+    orders[kk].insert(to, h);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, .. ProptestConfig::default() })]
+
+    /// The search's resumed, cut-short decode gives exactly what a fresh decode gives,
+    /// and cuts short only orders a fresh decode shows cannot beat the incumbent.
+    #[test]
+    fn resumed_decodes_equal_fresh_ones(
+        holes in 1usize..40,
+        seed in any::<u64>(),
+        conflicts in 0.0f64..0.6,
+    ) {
+        let inst = synthetic(&spec(holes, seed, conflicts, 0.1));
+        let p = Problem::new(&inst).unwrap();
+        let mut orders = jumbo::plan::sequence::construct::greedy(&p);
+        let mut dec = Decoder::new(&p);
+        let mut incumbent = dec.run(&p, &orders);
+        let never = jumbo::plan::sequence::decode::Decoded {
+            makespan_s: f64::INFINITY,
+            finish_s: [f64::INFINITY; 2],
+        };
+        let mut state = seed | 1;
+        for step in 0..60 {
+            let mut candidate = orders.clone();
+            relocate_one(&p, &mut candidate, &mut state);
+            let mut fresh_dec = Decoder::new(&p);
+            let fresh = fresh_dec.run(&p, &candidate);
+            let whole = dec.try_run(&p, &candidate, &never);
+            prop_assert_eq!(whole, Some(fresh), "step {}", step);
+            for h in candidate.iter().flatten() {
+                prop_assert_eq!(dec.start_s()[*h].to_bits(), fresh_dec.start_s()[*h].to_bits());
+            }
+            match dec.try_run(&p, &candidate, &incumbent) {
+                None => prop_assert!(!fresh.better_than(&incumbent), "step {}: cut short a better one", step),
+                Some(d) => prop_assert_eq!(d, fresh),
+            }
+            if fresh.better_than(&incumbent) || step % 7 == 0 {
+                // keep() takes the last run's orders: decode them to the end first.
+                prop_assert_eq!(dec.try_run(&p, &candidate, &never), Some(fresh));
+                dec.keep(&candidate);
+                incumbent = fresh;
+                orders = candidate;
+            }
+        }
+    }
+}

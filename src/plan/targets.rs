@@ -5,7 +5,7 @@
 use nalgebra::{Point3, Translation3};
 
 use super::collars::PlacedHole;
-use crate::ik::{IkOptions, Task, diagnose, solve};
+use crate::ik::{IkOptions, IkOutcome, Task, diagnose, solve};
 use crate::kinematics::Pose;
 use crate::rig::{JointVector, Rig, Side};
 
@@ -58,18 +58,24 @@ pub fn joint_targets(
     holes: &[PlacedHole],
     opts: &IkOptions,
 ) -> Vec<[Target; 2]> {
-    holes
+    use rayon::prelude::*;
+    let tasks: Vec<[Task; 2]> = holes
         .iter()
-        .map(|h| {
-            let tasks = Side::BOTH.map(|side| hole_task(rig, carriage_in_face, h, side));
-            let outs = Side::BOTH.map(|side| {
-                solve(
-                    rig.boom(side),
-                    &tasks[usize::from(side == Side::Right)],
-                    None,
-                    opts,
-                )
-            });
+        .map(|h| Side::BOTH.map(|side| hole_task(rig, carriage_in_face, h, side)))
+        .collect();
+    // Every (hole, boom) pair is independent: solve them on every core (an out-of-reach
+    // pair costs every seed, about 70 times a reached one). The results do not depend on
+    // the thread count.
+    let outs: Vec<IkOutcome> = (0..2 * holes.len())
+        .into_par_iter()
+        .map(|j| {
+            let side = Side::BOTH[j % 2];
+            solve(rig.boom(side), &tasks[j / 2][j % 2], None, opts)
+        })
+        .collect();
+    outs.chunks_exact(2)
+        .zip(&tasks)
+        .map(|(outs, tasks)| {
             let any = outs.iter().any(|o| o.solved);
             Side::BOTH.map(|side| {
                 let k = usize::from(side == Side::Right);

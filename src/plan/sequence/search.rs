@@ -112,13 +112,14 @@ impl Search<'_> {
     /// Decodes the current orders and keeps them if better.
     fn accept_if_better(&mut self) -> bool {
         self.stats.evaluations += 1;
-        let c = self.dec.run(self.p, &self.orders);
-        if c.better_than(&self.cost) {
-            self.cost = c;
-            self.reindex();
-            true
-        } else {
-            false
+        match self.dec.try_run(self.p, &self.orders, &self.cost) {
+            Some(c) if c.better_than(&self.cost) => {
+                self.dec.keep(&self.orders);
+                self.cost = c;
+                self.reindex();
+                true
+            }
+            _ => false,
         }
     }
 
