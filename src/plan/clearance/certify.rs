@@ -88,8 +88,8 @@ pub fn move_vs_standing(
     if bisection && let Some(c) = bisect(model, step_mm, mv, other, other_boxes)? {
         return Ok((c, DecidedBy::Bisection));
     }
-    let m = model.motion_vs_boom(mv.side, &mv.from, &mv.to, other, step_mm)?;
-    Ok((!m.is_clear(), DecidedBy::Motion))
+    let clear = model.motion_vs_boom_is_clear(mv.side, &mv.from, &mv.to, other, step_mm)?;
+    Ok((!clear, DecidedBy::Motion))
 }
 
 /// The most any core vertex of solid `solid` moved from `a` to `b` (one boom at two

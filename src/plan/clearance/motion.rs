@@ -109,7 +109,9 @@ impl ClearanceModel {
         if !(step_mm.is_finite() && step_mm > 0.0) {
             return Err(ClearanceError::Step(step_mm));
         }
-        self.motion_by(side, from, to, step_mm, |posed| self.worst(posed, other))
+        self.motion_by(side, from, to, step_mm, false, |posed| {
+            self.worst(posed, other)
+        })
     }
 
     /// Checks the move of the `side` boom from `from` to `to` against the other boom standing
@@ -126,9 +128,29 @@ impl ClearanceModel {
         if !(step_mm.is_finite() && step_mm > 0.0) {
             return Err(ClearanceError::Step(step_mm));
         }
-        self.motion_by(side, from, to, step_mm, |posed| {
+        self.motion_by(side, from, to, step_mm, false, |posed| {
             self.boom_to_boom(posed, other)
         })
+    }
+
+    /// [`Self::motion_vs_boom`]'s verdict alone, [`MotionClearance::is_clear`]: the same
+    /// samples, stopped as soon as the lower bound on the slack drops below 0 (the verdict
+    /// cannot change after that).
+    pub fn motion_vs_boom_is_clear(
+        &self,
+        side: Side,
+        from: &JointVector,
+        to: &JointVector,
+        other: &PosedBoom,
+        step_mm: f64,
+    ) -> Result<bool, ClearanceError> {
+        if !(step_mm.is_finite() && step_mm > 0.0) {
+            return Err(ClearanceError::Step(step_mm));
+        }
+        let m = self.motion_by(side, from, to, step_mm, true, |posed| {
+            self.boom_to_boom(posed, other)
+        })?;
+        Ok(m.is_clear())
     }
 
     /// M of the `side` boom's straight move `from` → `to` ([`MotionBound::travel_mm`]), mm.
@@ -140,13 +162,14 @@ impl ClearanceModel {
     }
 
     /// The sampling loop of [`Self::motion`], with `query` giving the clearance of one posed
-    /// configuration.
+    /// configuration; `verdict_only` stops it once the move cannot be certified clear.
     fn motion_by(
         &self,
         side: Side,
         from: &JointVector,
         to: &JointVector,
         step_mm: f64,
+        verdict_only: bool,
         query: impl Fn(&PosedBoom) -> Clearance,
     ) -> Result<MotionClearance, ClearanceError> {
         let bound = match side {
@@ -184,6 +207,9 @@ impl ClearanceModel {
             }
             if s < 0.0 {
                 out.clash = Some((t, c));
+                return Ok(out);
+            }
+            if verdict_only && out.slack_lower_bound_mm < 0.0 {
                 return Ok(out);
             }
             prev = (t, c);
