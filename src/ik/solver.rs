@@ -13,7 +13,8 @@
 //! **Limits are hard.** Every step is box-constrained (see [`super::step`]).
 //!
 //! **Seeds.** The warm start (if any), the preferred configuration, the middle of the ranges,
-//! then a fixed Halton set over the joint box. The first seed that reaches the task wins, so
+//! then a fixed Halton set over the joint box, each tried once (the preference is the warm
+//! start when one is given). The first seed that reaches the task wins, so
 //! the answer is deterministic. If none does, a bounded escape restarts from the best few end
 //! points (joints on a limit moved inward; a crawl resumed), see `Solver::escape`.
 
@@ -108,7 +109,14 @@ pub fn solve_within(
     let mut ends: Vec<(JointVector, TaskError)> = Vec::new();
     let mut tried = 0;
     let mut reached = None;
+    let mut starts: Vec<JointVector> = Vec::with_capacity(3 + opts.extra_seeds);
     for seed in seeds.into_iter().chain(halton).flatten() {
+        // A seed equal to one already tried (the preference is the warm start when one is
+        // given) would retrace the same descent to the same end.
+        if starts.contains(&seed) {
+            continue;
+        }
+        starts.push(seed);
         tried += 1;
         let (q, err) = solver.reach(&seed);
         if meets(&err, opts) {

@@ -8,8 +8,10 @@
 //!    the QP's unique optimum (`plan::depth::assemble`: the objective is a positive definite
 //!    quadratic that vanishes there), so Clarabel is only called when a bound binds.
 //! 2. Joint targets by IK from the estimated T_C^G, warm-started from the nominal plan's
-//!    joints of the same (hole, boom), falling back to a cold solve (reference and
-//!    mid-range seeds; the warm solve already tried 4 Halton seeds). A (hole, boom) the
+//!    joints of the same (hole, boom) (then the mid-range and 4 Halton seeds, and the
+//!    solver's escape). There is no cold solve after a failed warm one: with the reference
+//!    and mid-range seeds it never reached a hole the warm solve had missed, in 30 643
+//!    tries (`jumbo whatif --trials 8`, every method). A (hole, boom) the
 //!    nominal plan could not use starts from the nominal IK's closest attempt (and the
 //!    mid-range) only: such pairs are most of the failing solves, and a failing solve costs
 //!    every seed. The boom the nominal plan drills the hole with is tried first, the other
@@ -203,14 +205,8 @@ fn hole_target(
         let boom = ctx.rig.boom(side);
         let task = hole_task(ctx.rig, estimated_pose, hole, side);
         let out = match nominal.joints[i][k] {
-            Some(warm) => {
-                let out = solve(boom, &task, Some(&warm), &ctx.ik);
-                if out.solved {
-                    out
-                } else {
-                    solve(boom, &task, None, &quick)
-                }
-            }
+            // No cold solve after a failed warm one (module docs).
+            Some(warm) => solve(boom, &task, Some(&warm), &ctx.ik),
             None => solve(boom, &task, nominal.closest[i][k].as_ref(), &quick),
         };
         if !out.solved {
