@@ -44,6 +44,9 @@ pub struct IkOptions {
     pub refine_iterations: usize,
     /// Halton seeds tried after the warm start, preference and mid-range.
     pub extra_seeds: usize,
+    /// Most restarts of the escape when no seed reaches the task (`Solver::escape`; 0: no
+    /// escape).
+    pub max_restarts: usize,
 }
 
 impl Default for IkOptions {
@@ -56,6 +59,7 @@ impl Default for IkOptions {
             max_iterations: 40,
             refine_iterations: 12,
             extra_seeds: 32,
+            max_restarts: MAX_RESTARTS,
         }
     }
 }
@@ -126,7 +130,11 @@ pub fn solve_within(
         ends.push((q, err));
     }
     if reached.is_none() {
-        reached = solver.escape(&mut ends);
+        // Best end first: the escape starts from the best, and an unsolved outcome is it.
+        ends.sort_by(|a, b| score(&a.1).total_cmp(&score(&b.1)));
+        if opts.max_restarts > 0 {
+            reached = solver.escape(&ends);
+        }
     }
     if let Some((q, err)) = reached {
         let (q, err) = solver.refine(q, err, &pref);
@@ -285,7 +293,7 @@ impl Solver<'_> {
     }
 
     /// The second chance for a target no seed reached. `ends` are where the seeds' descents
-    /// stopped short of the task; on return they are sorted best first. A descent stops
+    /// stopped short of the task, best first. A descent stops
     /// short in two ways, and from each of the best [`MAX_ESCAPES`] distinct end points the
     /// escape answers the way that one stopped:
     ///
@@ -299,13 +307,10 @@ impl Solver<'_> {
     ///   the stall rule or the iteration budget ended it. Resume from the end point with the
     ///   damping reset.
     ///
-    /// At most [`MAX_RESTARTS`] restarts in all, so that an unreachable target stays cheap.
+    /// At most [`IkOptions::max_restarts`] restarts in all, so that an unreachable target stays
+    /// cheap.
     /// The first restart that reaches the task wins.
-    fn escape(
-        &mut self,
-        ends: &mut [(JointVector, TaskError)],
-    ) -> Option<(JointVector, TaskError)> {
-        ends.sort_by(|a, b| score(&a.1).total_cmp(&score(&b.1)));
+    fn escape(&mut self, ends: &[(JointVector, TaskError)]) -> Option<(JointVector, TaskError)> {
         let span = self.bounds.spans();
         let mut from: Vec<JointVector> = Vec::new();
         for (q, _) in ends.iter() {
@@ -350,7 +355,7 @@ impl Solver<'_> {
                 }
             }
         }
-        for seed in restarts.iter().take(MAX_RESTARTS) {
+        for seed in restarts.iter().take(self.opts.max_restarts) {
             let (q, err) = self.reach(seed);
             if meets(&err, self.opts) {
                 return Some((q, err));
@@ -364,8 +369,8 @@ impl Solver<'_> {
 const MAX_REFINE_STEP: f64 = 0.2;
 /// How many distinct failed end points the escape restarts from.
 const MAX_ESCAPES: usize = 3;
-/// Most restarts the escape makes in all.
-const MAX_RESTARTS: usize = 12;
+/// Most restarts the escape makes in all, by default.
+pub const MAX_RESTARTS: usize = 12;
 /// End points closer than this in every joint (fraction of its range) count as one.
 const SAME_END: f64 = 1e-3;
 /// How far the escape moves a joint off its limit, as fractions of its range, in the order

@@ -55,8 +55,12 @@ pub fn nominal_scenario() -> Scenario {
 /// IK settings for the hole targets: the rig's planning margins, tolerances tight enough
 /// that a noise-free what-if is exact to 1e-6 mm, and no null-space refinement (the feed's
 /// roll about its own axis does not move the hole), and 4 Halton seeds after the warm start
-/// instead of 32: an unreachable hole costs every seed, and the warm start from the nominal
-/// pose finds every reachable one (the zero-noise tests drill the same holes either way).
+/// instead of 32, and no escape (`IkOptions::max_restarts` 0): an unreachable hole costs
+/// every seed and restart, and the warm start from the nominal pose finds every reachable
+/// one (the zero-noise tests drill the same holes either way). The escape reached 5 of the
+/// 48 937 targets no seed reached in `jumbo whatif --trials 8` (every method, the nominal
+/// plan's solves included), and dropping it left that run's CSV, and that of
+/// `--seed 7 --trials 3 --muck 0:1000:50`, byte-identical.
 pub fn hole_ik_options(rig: &Rig) -> IkOptions {
     IkOptions {
         margin_rad: rig.planning.ik_margin_deg.to_radians(),
@@ -65,6 +69,7 @@ pub fn hole_ik_options(rig: &Rig) -> IkOptions {
         tol_angle_rad: 1e-12,
         refine_iterations: 0,
         extra_seeds: 4,
+        max_restarts: 0,
         ..IkOptions::default()
     }
 }

@@ -8,8 +8,8 @@
 //!    the QP's unique optimum (`plan::depth::assemble`: the objective is a positive definite
 //!    quadratic that vanishes there), so Clarabel is only called when a bound binds.
 //! 2. Joint targets by IK from the estimated T_C^G, warm-started from the nominal plan's
-//!    joints of the same (hole, boom) (then the mid-range and 4 Halton seeds, and the
-//!    solver's escape). There is no cold solve after a failed warm one: with the reference
+//!    joints of the same (hole, boom) (then the mid-range and 4 Halton seeds, no escape:
+//!    [`super::context::hole_ik_options`]). There is no cold solve after a failed warm one: with the reference
 //!    and mid-range seeds it never reached a hole the warm solve had missed, in 30 643
 //!    tries (`jumbo whatif --trials 8`, every method). A (hole, boom) the
 //!    nominal plan could not use starts from the nominal IK's closest attempt (and the
@@ -26,8 +26,8 @@
 //!
 //! Where it deviates from the full plan: no assignment or sequencing search (the nominal
 //! plan's orders are kept); one boom's target per hole rather than both; fewer IK seeds
-//! (warm starts instead of 32 Halton seeds, so a hole reachable only from an unusual
-//! configuration can be missed); no motion checks;
+//! (warm starts instead of 32 Halton seeds, and no escape, so a hole reachable only from an
+//! unusual configuration can be missed); no motion checks;
 //! the IK tolerances are 1e-9 mm / 1e-12 rad with no null-space refinement (so that a
 //! noise-free what-if is exact), where the full plan refines towards the reference.
 
