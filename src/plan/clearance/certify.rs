@@ -36,8 +36,6 @@
 //! What neither decides (a move that passes within about step/2 of the margin, where pieces
 //! become too short to split) goes to the motion check.
 
-use std::collections::HashMap;
-
 use super::ClearanceError;
 use super::boom_solids::PosedBoom;
 use super::model::ClearanceModel;
@@ -100,37 +98,6 @@ fn vertex_shift_mm(a: &PosedBoom, b: &PosedBoom, solid: usize) -> f64 {
     (0..n).map(|k| (vb[k] - va[k]).length()).fold(0.0, f64::max)
 }
 
-/// A cheap hash for the bisection's caches (keys are dyadic indices and pair bits).
-#[derive(Default, Clone, Copy)]
-struct Mix;
-
-/// [`Mix`]'s hasher: one multiply of the u64 key.
-#[derive(Default)]
-struct MixHasher(u64);
-
-impl std::hash::BuildHasher for Mix {
-    type Hasher = MixHasher;
-    fn build_hasher(&self) -> MixHasher {
-        MixHasher(0)
-    }
-}
-
-impl std::hash::Hasher for MixHasher {
-    fn finish(&self) -> u64 {
-        // The table picks buckets from the low bits; a product's low bits depend only on
-        // the key's low bits, so fold the high half down.
-        self.0 ^ (self.0 >> 32)
-    }
-    fn write(&mut self, bytes: &[u8]) {
-        for &b in bytes {
-            self.0 = (self.0 ^ u64::from(b)).wrapping_mul(0x100_0000_01b3);
-        }
-    }
-    fn write_u64(&mut self, v: u64) {
-        self.0 = (self.0 ^ v).wrapping_mul(0x9e37_79b9_7f4a_7c15);
-    }
-}
-
 /// Rule 4 (module docs): bisects [0, 1] at dyadic t until a measured slack below −1e-6 mm at
 /// a piece's end (`Some(true)`), every pair cleared on every piece (`Some(false)`), or a
 /// piece too short to split (`None`: undecided).
@@ -152,18 +119,25 @@ fn bisect(
         }
     };
     let full = 1u64 << MAX_LEVEL;
-    // Capsule lower bounds and measured distances, by (end, solid pair).
-    let mut capsule: HashMap<u64, f64, Mix> = HashMap::default();
-    let mut exact: HashMap<u64, f64, Mix> = HashMap::default();
-    // (level, index, pairs still to clear as a bit mask): the piece [i, i+1] / 2^level.
-    // From the coarse grid's pieces (its solids are computed): coarser ones rarely clear.
+    // Capsule lower bounds and measured distances at each end a piece has, by solid pair
+    // (NaN until needed). Every end is a grid point or the midpoint of one split, so the
+    // pieces carry their ends' slots.
     let g0 = t.grid(model)?;
-    let mut stack: Vec<(u32, u64, u16)> =
-        (0..1u64 << g0).rev().map(|i| (g0, i, u16::MAX)).collect();
-    while let Some((level, i, mut active)) = stack.pop() {
+    let grid_ends = (1usize << g0) + 1;
+    let mut slots: Vec<EndSlot> = (0..grid_ends as u64)
+        .map(|j| EndSlot::new(j << (MAX_LEVEL - g0)))
+        .collect();
+    // (level, index, pairs still to clear as a bit mask, slots of its two ends): the piece
+    // [i, i+1] / 2^level. From the coarse grid's pieces (its solids are computed): coarser
+    // ones rarely clear.
+    let mut stack: Vec<(u32, u64, u16, [usize; 2])> = (0..1u64 << g0)
+        .rev()
+        .map(|i| (g0, i, u16::MAX, [i as usize, i as usize + 1]))
+        .collect();
+    while let Some((level, i, mut active, piece_slots)) = stack.pop() {
         let dt = t_piece(level);
         let dev = deviation_mm(t.travel_mm, t.accel_mm, dt);
-        let ends = [i << (MAX_LEVEL - level), (i + 1) << (MAX_LEVEL - level)];
+        let ends = piece_slots.map(|e| slots[e].key);
         for k in ends {
             if k != 0 && k != full {
                 t.pose_at_key(model, k)?;
@@ -189,26 +163,27 @@ fn bisect(
             }
             let req = need + margin(si, sj) + shift[si] + dev;
             let o = &other.solids()[sj];
-            let ends = [(ends[0], pa), (ends[1], pb)];
-            let key = |end: u64| (end << 4) | bit as u64;
-            let cleared = ends.iter().any(|&(end, p)| {
-                *capsule
-                    .entry(key(end))
-                    .or_insert_with(|| p.solids()[si].distance_lower_bound(o))
-                    >= req
+            let ends = [(piece_slots[0], pa), (piece_slots[1], pb)];
+            let cleared = ends.iter().any(|&(e, p)| {
+                let c = &mut slots[e].capsule[bit];
+                if c.is_nan() {
+                    *c = p.solids()[si].distance_lower_bound(o);
+                }
+                *c >= req
             });
             if cleared {
                 active &= !(1 << bit);
                 continue;
             }
-            for (end, p) in ends {
-                let d = *exact
-                    .entry(key(end))
-                    .or_insert_with(|| p.solids()[si].signed_distance(o));
-                if d - margin(si, sj) < -TOL_MM {
+            for (e, p) in ends {
+                let d = &mut slots[e].exact[bit];
+                if d.is_nan() {
+                    *d = p.solids()[si].signed_distance(o);
+                }
+                if *d - margin(si, sj) < -TOL_MM {
                     return Ok(Some(true));
                 }
-                if d >= req {
+                if *d >= req {
                     active &= !(1 << bit);
                     break;
                 }
@@ -220,8 +195,31 @@ fn bisect(
         if t.travel_mm * dt <= least_mm || level >= MAX_LEVEL {
             return Ok(None);
         }
-        stack.push((level + 1, 2 * i + 1, active));
-        stack.push((level + 1, 2 * i, active));
+        let mid = slots.len();
+        slots.push(EndSlot::new((2 * i + 1) << (MAX_LEVEL - level - 1)));
+        stack.push((level + 1, 2 * i + 1, active, [mid, piece_slots[1]]));
+        stack.push((level + 1, 2 * i, active, [piece_slots[0], mid]));
     }
     Ok(Some(false))
+}
+
+/// What the bisection measured at one end of its pieces, per solid pair (bit 4 i + j for
+/// moving solid i against standing solid j); NaN where not measured.
+struct EndSlot {
+    /// The end's dyadic key.
+    key: u64,
+    /// Capsule lower bounds on the distance, mm.
+    capsule: [f64; 16],
+    /// Signed distances, mm.
+    exact: [f64; 16],
+}
+
+impl EndSlot {
+    fn new(key: u64) -> EndSlot {
+        EndSlot {
+            key,
+            capsule: [f64::NAN; 16],
+            exact: [f64::NAN; 16],
+        }
+    }
 }

@@ -31,6 +31,38 @@ use super::motion::MotionBound;
 use super::sweep::{BoomBoxes, TIMELINE_BOXES_STEP_MM};
 use crate::rig::{JointVector, Side};
 
+/// A cheap hash for maps keyed by dyadic indices (and pair bits): one multiply of the u64
+/// key.
+#[derive(Default, Clone, Copy)]
+pub(crate) struct Mix;
+
+/// [`Mix`]'s hasher.
+#[derive(Default)]
+pub(crate) struct MixHasher(u64);
+
+impl std::hash::BuildHasher for Mix {
+    type Hasher = MixHasher;
+    fn build_hasher(&self) -> MixHasher {
+        MixHasher(0)
+    }
+}
+
+impl std::hash::Hasher for MixHasher {
+    fn finish(&self) -> u64 {
+        // The table picks buckets from the low bits; a product's low bits depend only on
+        // the key's low bits, so fold the high half down.
+        self.0 ^ (self.0 >> 32)
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = (self.0 ^ u64::from(b)).wrapping_mul(0x100_0000_01b3);
+        }
+    }
+    fn write_u64(&mut self, v: u64) {
+        self.0 = (self.0 ^ v).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+    }
+}
+
 /// Deviation of the coarse grid's pieces from their ends' boxes at most, mm.
 const GRID_MM: f64 = 50.0;
 
@@ -75,8 +107,11 @@ pub struct SweptMove {
     pub accel_mm: f64,
     grid: Option<u32>,
     fine: Option<BoomBoxes>,
-    /// Solids and exact boxes at dyadic t = k / 2^MAX_LEVEL, by k.
-    dyadic: HashMap<u64, (PosedBoom, BoomBoxes)>,
+    /// Where the solids at dyadic t = k / 2^MAX_LEVEL are in `posed`, by k.
+    dyadic: HashMap<u64, u32, Mix>,
+    /// Solids and exact boxes at the dyadic t computed (kept out of the map, so that growing
+    /// it moves indices, not solids).
+    posed: Vec<(PosedBoom, BoomBoxes)>,
 }
 
 impl SweptMove {
@@ -99,7 +134,8 @@ impl SweptMove {
             accel_mm,
             grid: None,
             fine: None,
-            dyadic: HashMap::new(),
+            dyadic: HashMap::default(),
+            posed: Vec::new(),
         }
     }
 
@@ -110,7 +146,8 @@ impl SweptMove {
         } else if k == 1 << MAX_LEVEL {
             Some((&self.ends[1], &self.end_boxes[1]))
         } else {
-            self.dyadic.get(&k).map(|(p, b)| (p, b))
+            let (p, b) = self.posed.get(*self.dyadic.get(&k)? as usize)?;
+            Some((p, b))
         }
     }
 
@@ -125,7 +162,9 @@ impl SweptMove {
                 std::array::from_fn(|j| self.from[j] + t * (self.to[j] - self.from[j]));
             let posed = model.pose(self.side, &q)?;
             let boxes = BoomBoxes::of(&posed);
-            e.insert((posed, boxes));
+            // At most 2^MAX_LEVEL − 1 keys, so the index fits.
+            e.insert(self.posed.len() as u32);
+            self.posed.push((posed, boxes));
         }
         Ok(())
     }
