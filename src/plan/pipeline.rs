@@ -159,7 +159,13 @@ pub fn stow_joints(
 }
 
 pub(crate) fn depth_input(holes: &[PlacedHole], z_target: f64, s: &PlanningSettings) -> DepthInput {
-    let inputs = holes
+    DepthInput::with_settings(depth_holes(holes, s), z_target, &s.depth)
+}
+
+/// The depth programme's holes for `holes` (what [`depth_input`] adds to them is the
+/// neighbour pairs and the weights).
+pub(crate) fn depth_holes(holes: &[PlacedHole], s: &PlanningSettings) -> Vec<HoleInput> {
+    holes
         .iter()
         .map(|h| HoleInput {
             id: h.id.clone(),
@@ -169,8 +175,7 @@ pub(crate) fn depth_input(holes: &[PlacedHole], z_target: f64, s: &PlanningSetti
             overdrill_mm: s.depth.overdrill_mm(h.kind.is_cut_family()),
             length_bounds_mm: s.depth.length_bounds_mm(),
         })
-        .collect();
-    DepthInput::with_settings(inputs, z_target, &s.depth)
+        .collect()
 }
 
 /// Plans `req`.

@@ -15,7 +15,7 @@ use super::execute::{Belief, HoleOutcome};
 use super::replan::{ScenarioPlan, half_of};
 use crate::pattern::Pattern;
 use crate::plan::collars::place;
-use crate::plan::pipeline::{depth_input, target_z};
+use crate::plan::pipeline::{depth_holes, target_z};
 use crate::plan::settings::PlanningSettings;
 use crate::rig::Rig;
 use crate::site::Site;
@@ -32,10 +32,10 @@ pub fn drill_plan(
 ) -> Vec<HoleOutcome> {
     let design = place(pattern, &belief.true_face);
     let z_target = target_z(&belief.true_face, site, pattern.round_mm);
-    let goals = depth_input(&design, z_target, settings);
+    let goals = depth_holes(&design, settings);
     design
         .iter()
-        .zip(&goals.holes)
+        .zip(&goals)
         .enumerate()
         .map(|(i, (d, goal))| {
             let mut out = HoleOutcome {

@@ -42,8 +42,9 @@ use crate::kinematics::Pose;
 use crate::pattern::Pattern;
 use crate::plan::clearance::{ClearanceError, ClearanceModel, PosedBoom};
 use crate::plan::collars::{PlacedHole, place};
+use crate::plan::depth::DepthInput;
 use crate::plan::depth::{DepthError, DepthOutcome, compensate};
-use crate::plan::pipeline::{depth_input, face_plane, target_z};
+use crate::plan::pipeline::{depth_holes, face_plane, target_z};
 use crate::plan::sequence::TimingError;
 use crate::plan::settings::PlanningSettings;
 use crate::plan::targets::{alternative_preferences, hole_task};
@@ -101,19 +102,20 @@ pub fn compensated_lengths(
     z_target_mm: f64,
     s: &PlanningSettings,
 ) -> Result<Vec<f64>, ReplanError> {
-    let input = depth_input(holes, z_target_mm, s);
-    let goals: Vec<f64> = input
-        .holes
+    // The neighbour pairs (the smoothness term) are only needed for the QP.
+    let inputs = depth_holes(holes, s);
+    let goals: Vec<f64> = inputs
         .iter()
         .map(|h| h.goal_length_mm(z_target_mm))
         .collect();
-    let inside = input.holes.iter().zip(&goals).all(|(h, g)| {
+    let inside = inputs.iter().zip(&goals).all(|(h, g)| {
         let [lo, hi] = h.length_bounds_mm;
         g.is_finite() && lo <= *g && *g <= hi
     });
-    if inside && input.deviation_weight > 0.0 {
+    if inside && s.depth.deviation_weight > 0.0 {
         return Ok(goals);
     }
+    let input = DepthInput::with_settings(inputs, z_target_mm, &s.depth);
     match compensate(&input)? {
         DepthOutcome::Planned(p) => Ok(p.holes.iter().map(|h| h.length_mm).collect()),
         DepthOutcome::Failed(f) => Err(ReplanError::DepthFailed(format!(
