@@ -34,7 +34,12 @@
 //!   cleared on every piece.
 //!
 //! What neither decides (a move that passes within about step/2 of the margin, where pieces
-//! become too short to split) goes to the motion check.
+//! become too short to split) goes to the motion check. So does a pair as soon as one of its
+//! measured slacks at a piece's end is below step/2 + 1e-6 mm (and not below −1e-6 mm): no
+//! piece with that end can be cleared for that pair (boxes apart by step/2 + 1e-6 mm more
+//! than the margin, or a clearing end within D + deviation of it, would both put the slack
+//! there above that), so the bisection could only end undecided or on a configuration that
+//! breaks the margin, and the motion check reports a conflict then too.
 
 use super::ClearanceError;
 use super::boom_solids::PosedBoom;
@@ -182,6 +187,10 @@ fn bisect(
                 }
                 if *d - margin(si, sj) < -TOL_MM {
                     return Ok(Some(true));
+                }
+                if *d - margin(si, sj) < need {
+                    // No piece with this end can clear this pair (module docs): undecided.
+                    return Ok(None);
                 }
                 if *d >= req {
                     active &= !(1 << bit);
