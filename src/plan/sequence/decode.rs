@@ -84,6 +84,8 @@ pub struct Decoder {
     pair: Vec<bool>,
     /// The placements of the last run.
     steps: Vec<Step>,
+    /// The holes the last run placed on each boom, in order (so their ends never decrease).
+    placed_on: [Vec<usize>; BOOMS],
     base: Base,
 }
 
@@ -104,6 +106,7 @@ impl Decoder {
             epoch: 0,
             pair,
             steps: Vec::with_capacity(n),
+            placed_on: [Vec::with_capacity(n), Vec::with_capacity(n)],
             base: Base::default(),
         }
     }
@@ -181,6 +184,7 @@ impl Decoder {
         let mut prev: [Option<usize>; BOOMS] = [None, None];
         let mut free_s = [0.0f64; BOOMS];
         self.steps.clear();
+        self.placed_on.iter_mut().for_each(Vec::clear);
         for i in 0..resume.min(self.base.steps.len()) {
             let st = self.base.steps[i];
             self.place(st, i);
@@ -251,6 +255,7 @@ impl Decoder {
         self.boom[h] = st.boom;
         self.stamp[h] = self.epoch;
         self.steps.push(st);
+        self.placed_on[st.boom].push(h);
     }
 
     fn tentative_s(
@@ -262,14 +267,18 @@ impl Decoder {
         free_s: f64,
     ) -> f64 {
         let mut t = free_s + arrival_s(p, k, prev, h);
-        let partners = if k == 0 {
-            &p.as_left[h]
-        } else {
-            &p.as_right[h]
-        };
-        for &(j, _) in partners {
-            if self.stamp[j] == self.epoch && self.boom[j] != k {
-                t = t.max(self.end_s[j]);
+        // The latest end among the other boom's placed holes that conflict with h: its ends
+        // never decrease, so scan back from its last hole to the first conflicting one, and
+        // stop early at one that ends by t.
+        for &j in self.placed_on[1 - k].iter().rev() {
+            let end = self.end_s[j];
+            if end <= t {
+                break;
+            }
+            let (l, r) = if k == 0 { (h, j) } else { (j, h) };
+            if self.pair[l * p.n + r] {
+                t = end;
+                break;
             }
         }
         t
