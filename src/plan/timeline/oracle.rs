@@ -53,6 +53,11 @@ struct Move {
     swept: SweptMove,
     /// Whether the move keeps its margins to rock and carriage.
     rock_clear: bool,
+}
+
+/// What is known of a move against the other boom, kept apart from the bulky [`Move`] so
+/// that the walk's many lookups stay in cache.
+struct Verdicts {
     /// Against the other boom standing at each spot: unknown, clear, conflict or pending.
     vs_stand: Vec<u8>,
     /// Left moves only: against each right move by id (grown on demand), as `vs_stand`.
@@ -104,6 +109,8 @@ pub(crate) struct ActivityClearance<'a> {
     /// Move id by (from spot, to spot), per boom.
     ids: [MoveIds; BOOMS],
     moves: [Vec<Move>; BOOMS],
+    /// Per boom, by move id as `moves`.
+    verdicts: [Vec<Verdicts>; BOOMS],
     /// Move-against-standing pairs settled.
     pub settled: usize,
 }
@@ -174,6 +181,7 @@ impl<'a> ActivityClearance<'a> {
             stand_slack,
             ids: [MoveIds::new(w), MoveIds::new(w)],
             moves: [Vec::new(), Vec::new()],
+            verdicts: [Vec::new(), Vec::new()],
             settled: 0,
         })
     }
@@ -246,6 +254,8 @@ impl<'a> ActivityClearance<'a> {
                 to: key.1,
                 swept,
                 rock_clear,
+            });
+            self.verdicts[k].push(Verdicts {
                 vs_stand: vec![UNKNOWN; n + 1],
                 vs_move: Vec::new(),
             });
@@ -264,9 +274,9 @@ impl<'a> ActivityClearance<'a> {
                 let Spot::Move(id) = *sp else { continue };
                 for other in &spots[o] {
                     if let Spot::Stand(s) = *other
-                        && self.moves[k][id].vs_stand[s] == UNKNOWN
+                        && self.verdicts[k][id].vs_stand[s] == UNKNOWN
                     {
-                        self.moves[k][id].vs_stand[s] = PENDING;
+                        self.verdicts[k][id].vs_stand[s] = PENDING;
                         todo[k][id].push(s);
                     }
                 }
@@ -287,9 +297,10 @@ impl<'a> ActivityClearance<'a> {
             };
             self.moves[k]
                 .par_iter_mut()
+                .zip(self.verdicts[k].par_iter_mut())
                 .zip(todo[k].par_iter())
                 .filter(|(_, stands)| !stands.is_empty())
-                .try_for_each(|(mv, stands)| {
+                .try_for_each(|((mv, verdicts), stands)| {
                     for &s in stands {
                         let (Some(other), Some(other_boxes)) = (&poses[o][s], &boxes[o][s]) else {
                             return Err(PlanError::Internal(
@@ -306,7 +317,7 @@ impl<'a> ActivityClearance<'a> {
                             other,
                             other_boxes,
                         )?;
-                        mv.vs_stand[s] = if clash { CLASH } else { CLEAR };
+                        verdicts.vs_stand[s] = if clash { CLASH } else { CLEAR };
                     }
                     Ok(())
                 })?;
@@ -342,16 +353,16 @@ impl<'a> ActivityClearance<'a> {
                 _ => None,
             })
             .collect();
-        let (model, moves) = (self.model, &mut self.moves);
-        let [left_moves, right_moves] = moves;
+        let (model, [left_moves, right_moves]) = (self.model, &self.moves);
         for sp in &spots[0] {
             let Spot::Move(a) = *sp else { continue };
-            let mv = &mut left_moves[a];
+            let mv = &left_moves[a];
+            let verdicts = &mut self.verdicts[0][a];
             for &b in &right {
-                if mv.vs_move.len() <= b {
-                    mv.vs_move.resize(b + 1, UNKNOWN);
+                if verdicts.vs_move.len() <= b {
+                    verdicts.vs_move.resize(b + 1, UNKNOWN);
                 }
-                if mv.vs_move[b] != UNKNOWN {
+                if verdicts.vs_move[b] != UNKNOWN {
                     continue;
                 }
                 let clash = match (mv.swept.fine_boxes(), right_moves[b].swept.fine_boxes()) {
@@ -359,7 +370,7 @@ impl<'a> ActivityClearance<'a> {
                     // Every move is boxed when it is first seen; this only guards that.
                     _ => true,
                 };
-                mv.vs_move[b] = if clash { CLASH } else { CLEAR };
+                verdicts.vs_move[b] = if clash { CLASH } else { CLEAR };
             }
         }
     }
@@ -371,9 +382,9 @@ impl<'a> ActivityClearance<'a> {
         match (left, right) {
             (Spot::Stand(l), Spot::Stand(r)) => self.stand_slack[l * w + r] < 0.0,
             (Spot::Unknown, _) | (_, Spot::Unknown) => false,
-            (Spot::Move(id), Spot::Stand(r)) => self.moves[0][id].vs_stand[r] == CLASH,
-            (Spot::Stand(l), Spot::Move(id)) => self.moves[1][id].vs_stand[l] == CLASH,
-            (Spot::Move(a), Spot::Move(b)) => self.moves[0][a].vs_move.get(b) == Some(&CLASH),
+            (Spot::Move(id), Spot::Stand(r)) => self.verdicts[0][id].vs_stand[r] == CLASH,
+            (Spot::Stand(l), Spot::Move(id)) => self.verdicts[1][id].vs_stand[l] == CLASH,
+            (Spot::Move(a), Spot::Move(b)) => self.verdicts[0][a].vs_move.get(b) == Some(&CLASH),
         }
     }
 
