@@ -113,14 +113,15 @@ pub fn solve_within(
     let mut ends: Vec<(JointVector, TaskError)> = Vec::new();
     let mut tried = 0;
     let mut reached = None;
-    let mut starts: Vec<JointVector> = Vec::with_capacity(3 + opts.extra_seeds);
-    for seed in seeds.into_iter().chain(halton).flatten() {
-        // A seed equal to one already tried (the preference is the warm start when one is
-        // given) would retrace the same descent to the same end.
-        if starts.contains(&seed) {
+    // A fixed seed equal to an earlier one (the preference is the warm start when one is
+    // given) would retrace the same descent to the same end. (The Halton points are
+    // distinct and inside the box.)
+    let fixed = seeds;
+    for (i, seed) in seeds.into_iter().chain(halton).enumerate() {
+        let Some(seed) = seed else { continue };
+        if fixed[..i.min(fixed.len())].contains(&Some(seed)) {
             continue;
         }
-        starts.push(seed);
         tried += 1;
         let (q, err) = solver.reach(&seed);
         if meets(&err, opts) {
