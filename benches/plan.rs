@@ -26,7 +26,8 @@
 //!
 //! Run: `cargo bench --bench plan`; `JUMBO_BENCH_CASES=default,synthetic_400` keeps only the
 //! cases named, and `JUMBO_BENCH_PLANS=N` then only plans each of them N times (for a
-//! profiler).
+//! profiler); `JUMBO_BENCH_TIMELINE_CELLS` and `JUMBO_BENCH_TIMELINE_EVALUATIONS` set the
+//! timeline search's budget.
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -70,9 +71,21 @@ struct Paper {
 }
 
 impl Paper {
+    /// The paper's rig, site and readings; `JUMBO_BENCH_TIMELINE_CELLS=N` and
+    /// `JUMBO_BENCH_TIMELINE_EVALUATIONS=N` change the timeline search's budget (to measure
+    /// quality against time).
     fn new() -> Paper {
+        let mut rig = paper_rig();
+        let budget = |name: &str| std::env::var(name).ok().and_then(|v| v.parse::<u64>().ok());
+        let search = &mut rig.planning.search;
+        if let Some(n) = budget("JUMBO_BENCH_TIMELINE_CELLS") {
+            search.timeline_cells = n;
+        }
+        if let Some(n) = budget("JUMBO_BENCH_TIMELINE_EVALUATIONS") {
+            search.timeline_evaluations = usize::try_from(n).unwrap_or(usize::MAX);
+        }
         Paper {
-            rig: paper_rig(),
+            rig,
             site: paper_site(),
             obs: jumbo::obs::paper_observation(),
         }
