@@ -14,9 +14,10 @@
 //!
 //! **Seeds.** The warm start (if any), the preferred configuration, the middle of the ranges,
 //! then a fixed Halton set over the joint box, each tried once (the preference is the warm
-//! start when one is given). The first seed that reaches the task wins, so
-//! the answer is deterministic. If none does, a bounded escape restarts from the best few end
-//! points (joints on a limit moved inward; a crawl resumed), see `Solver::escape`.
+//! start when one is given). The first seed that reaches the task wins, so the answer is
+//! deterministic. If none does, a bounded escape (`IkOptions::max_restarts`) restarts from
+//! the best few end points (joints on a limit moved inward; a crawl resumed), see
+//! `Solver::escape`.
 
 use nalgebra::SVector;
 

@@ -58,9 +58,10 @@ pub fn nominal_scenario() -> Scenario {
 /// instead of 32, and no escape (`IkOptions::max_restarts` 0): an unreachable hole costs
 /// every seed and restart, and the warm start from the nominal pose finds every reachable
 /// one (the zero-noise tests drill the same holes either way). The escape reached 5 of the
-/// 48 937 targets no seed reached in `jumbo whatif --trials 8` (every method, the nominal
-/// plan's solves included), and dropping it left that run's CSV, and that of
-/// `--seed 7 --trials 3 --muck 0:1000:50`, byte-identical.
+/// 48 937 targets no seed reached in `jumbo whatif --trials 8` (every method; counted over
+/// every solve of the run, the nominal plan's too, which keeps its escape), and dropping it
+/// here left that run's CSV, and that of `--seed 7 --trials 3 --muck 0:1000:50`,
+/// byte-identical.
 pub fn hole_ik_options(rig: &Rig) -> IkOptions {
     IkOptions {
         margin_rad: rig.planning.ik_margin_deg.to_radians(),

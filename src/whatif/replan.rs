@@ -9,9 +9,9 @@
 //!    quadratic that vanishes there), so Clarabel is only called when a bound binds.
 //! 2. Joint targets by IK from the estimated T_C^G, warm-started from the nominal plan's
 //!    joints of the same (hole, boom) (then the mid-range and 4 Halton seeds, no escape:
-//!    [`super::context::hole_ik_options`]). There is no cold solve after a failed warm one: with the reference
-//!    and mid-range seeds it never reached a hole the warm solve had missed, in 30 643
-//!    tries (`jumbo whatif --trials 8`, every method). A (hole, boom) the
+//!    [`super::context::hole_ik_options`]). There is no cold solve after a failed warm one:
+//!    with the reference and mid-range seeds it never reached a hole the warm solve had
+//!    missed, in 30 643 tries (`jumbo whatif --trials 8`, every method). A (hole, boom) the
 //!    nominal plan could not use starts from the nominal IK's closest attempt (and the
 //!    mid-range) only: such pairs are most of the failing solves, and a failing solve costs
 //!    every seed. The boom the nominal plan drills the hole with is tried first, the other
