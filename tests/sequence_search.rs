@@ -245,8 +245,12 @@ proptest! {
         };
         let mut state = seed | 1;
         for step in 0..60 {
+            // One to three relocations: the candidates differ from the kept run in one place
+            // or in several.
             let mut candidate = orders.clone();
-            relocate_one(&p, &mut candidate, &mut state);
+            for _ in 0..=(step % 3) {
+                relocate_one(&p, &mut candidate, &mut state);
+            }
             let mut fresh_dec = Decoder::new(&p);
             let fresh = fresh_dec.run(&p, &candidate);
             let whole = dec.try_run(&p, &candidate, &never);
@@ -254,6 +258,7 @@ proptest! {
             for h in candidate.iter().flatten() {
                 prop_assert_eq!(dec.start_s()[*h].to_bits(), fresh_dec.start_s()[*h].to_bits());
             }
+            prop_assert_eq!(dec.left_first(&p), fresh_dec.left_first(&p), "step {}", step);
             match dec.try_run(&p, &candidate, &incumbent) {
                 None => prop_assert!(!fresh.better_than(&incumbent), "step {}: cut short a better one", step),
                 Some(d) => prop_assert_eq!(d, fresh),
