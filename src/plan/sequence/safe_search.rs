@@ -40,9 +40,12 @@ use super::events::BoomChain;
 use super::grid::{Cells, ConflictTable};
 use super::model::{BOOMS, Problem};
 use super::search::near_lists;
-use super::walk::walk_cells;
+use super::walk::{WalkEnd, walk_cells_until};
 
 const EPS_S: f64 = 1e-9;
+/// Allowance for the rounding of a screening walk's lower bounds (sums in another order than
+/// the walk's), s.
+const BOUND_SLACK_S: f64 = 1e-6;
 
 /// The conflict table of the chains of given orders.
 pub trait ChainConflicts {
@@ -77,6 +80,19 @@ pub trait ChainConflicts {
         let mut cost = walk_cost(chains, &mut table);
         cost.bad_moves = self.bad_moves(orders);
         Ok(cost)
+    }
+
+    /// Whether the optimistic cost (`exact` false) of `chains` is
+    /// [`SafeCost::better_than`] `incumbent`: the screening. By default from
+    /// [`Self::cost`]; an implementation may stop its walk as soon as it cannot be
+    /// ([`walk_beats`]), with the same verdict.
+    fn screen(
+        &mut self,
+        orders: &[Vec<usize>; BOOMS],
+        chains: &[BoomChain; BOOMS],
+        incumbent: &SafeCost,
+    ) -> Result<bool, Self::Error> {
+        Ok(self.cost(orders, chains, false)?.better_than(incumbent))
     }
 }
 
@@ -161,6 +177,32 @@ impl SafeCost {
         !(mk < self.makespan_s - EPS_S || (mk <= self.makespan_s + EPS_S && sum < self_sum - EPS_S))
     }
 
+    /// Whether no cost with `bad_moves`, `parks_enforced` and finishes at least `least_s`
+    /// can be [`Self::better_than`] `self` (allowing [`BOUND_SLACK_S`] for the rounding of
+    /// the bounds): what lets a screening walk stop early.
+    pub fn unbeatable_by(
+        &self,
+        bad_moves: usize,
+        parks_enforced: bool,
+        least_s: [f64; BOOMS],
+    ) -> bool {
+        if bad_moves != self.bad_moves {
+            return bad_moves > self.bad_moves;
+        }
+        if parks_enforced != self.parks_enforced {
+            return !parks_enforced;
+        }
+        if !self.makespan_s.is_finite() {
+            return false;
+        }
+        let (mk, sum) = (
+            least_s[0].max(least_s[1]) - BOUND_SLACK_S,
+            least_s[0] + least_s[1] - BOUND_SLACK_S,
+        );
+        let self_sum = self.finish_s[0] + self.finish_s[1];
+        !(mk < self.makespan_s - EPS_S || (mk <= self.makespan_s + EPS_S && sum < self_sum - EPS_S))
+    }
+
     /// The search's objective: fewest bad moves first, then parks enforced, then the
     /// makespan, then the sum of finishes.
     pub fn better_than(&self, other: &SafeCost) -> bool {
@@ -189,8 +231,40 @@ pub fn walk_cost(chains: &[BoomChain; BOOMS], table: &mut ConflictTable) -> Safe
 
 /// [`walk_cost`] with the cells asked of `cells` as the walk needs them.
 pub fn walk_cost_cells(chains: &[BoomChain; BOOMS], cells: &mut impl Cells) -> SafeCost {
+    walk_cost_until(chains, cells, |_, _| false).unwrap_or(SafeCost::NONE)
+}
+
+/// Whether the walk's cost of `chains` (with `bad_moves`) is [`SafeCost::better_than`]
+/// `incumbent`, each walk stopped as soon as it cannot be ([`SafeCost::unbeatable_by`]):
+/// the same verdict as comparing [`walk_cost_cells`]'s cost, for less walking.
+pub fn walk_beats(
+    chains: &[BoomChain; BOOMS],
+    cells: &mut impl Cells,
+    bad_moves: usize,
+    incumbent: &SafeCost,
+) -> bool {
+    let stop =
+        |enforce: bool, least: [f64; BOOMS]| incumbent.unbeatable_by(bad_moves, enforce, least);
+    walk_cost_until(chains, cells, stop).is_some_and(|mut c| {
+        c.bad_moves = bad_moves;
+        c.better_than(incumbent)
+    })
+}
+
+/// The walk's cost, the parks enforced if the round can be finished that way; `None` if
+/// `stop(enforce, least finishes)` stopped the walk that would have given it.
+fn walk_cost_until(
+    chains: &[BoomChain; BOOMS],
+    cells: &mut impl Cells,
+    mut stop: impl FnMut(bool, [f64; BOOMS]) -> bool,
+) -> Option<SafeCost> {
     for enforce in [true, false] {
-        if let Some(times) = walk_cells(chains, cells, enforce) {
+        let times = match walk_cells_until(chains, cells, enforce, |least| stop(enforce, least)) {
+            WalkEnd::Times(times) => times,
+            WalkEnd::Stopped => return None,
+            WalkEnd::Unfinishable => continue,
+        };
+        {
             let finish_s: [f64; BOOMS] = std::array::from_fn(|k| {
                 let m = chains[k].holes();
                 if m == 0 {
@@ -199,15 +273,15 @@ pub fn walk_cost_cells(chains: &[BoomChain; BOOMS], cells: &mut impl Cells) -> S
                     times[k][2 * m] + chains[k].drill_s[m - 1]
                 }
             });
-            return SafeCost {
+            return Some(SafeCost {
                 bad_moves: 0,
                 parks_enforced: enforce,
                 makespan_s: finish_s[0].max(finish_s[1]),
                 finish_s,
-            };
+            });
         }
     }
-    SafeCost::NONE
+    Some(SafeCost::NONE)
 }
 
 /// The exact safe cost of `orders`.
@@ -298,7 +372,7 @@ pub fn improve_safe<C: ChainConflicts>(
                 }
                 stats.cells += cells(&cand);
                 // Screen with what is known (unknown pairs clear), then decide exactly.
-                if !eval(conflicts, &cand, &chains, false)?.better_than(&best) {
+                if !conflicts.screen(&cand, &chains, &best)? {
                     continue;
                 }
                 stats.exact += 1;

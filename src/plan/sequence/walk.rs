@@ -48,7 +48,42 @@ pub fn walk_cells<C: Cells>(
     cells: &mut C,
     enforce_parks: bool,
 ) -> Option<[Vec<f64>; BOOMS]> {
+    match walk_cells_until(chains, cells, enforce_parks, |_| false) {
+        WalkEnd::Times(times) => Some(times),
+        WalkEnd::Unfinishable | WalkEnd::Stopped => None,
+    }
+}
+
+/// How [`walk_cells_until`] ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum WalkEnd {
+    /// The walk's start times, per boom and activity.
+    Times([Vec<f64>; BOOMS]),
+    /// The round cannot be finished from the start.
+    Unfinishable,
+    /// `stop` said so.
+    Stopped,
+}
+
+/// [`walk_cells`], asking `stop` after every step with a lower bound on when each boom will
+/// end its last hole (its current activity's start, plus the drilling and moves still ahead
+/// of it without waits: the walk only adds waits), and stopping when it says so.
+pub fn walk_cells_until<C: Cells>(
+    chains: &[BoomChain; BOOMS],
+    cells: &mut C,
+    enforce_parks: bool,
+    mut stop: impl FnMut([f64; BOOMS]) -> bool,
+) -> WalkEnd {
     let acts = [chains[0].activities(), chains[1].activities()];
+    // rest[k][i]: boom k's moves and drilling from transit i to the end of its last hole.
+    let rest: [Vec<f64>; BOOMS] = std::array::from_fn(|k| {
+        let c = &chains[k];
+        let mut r = vec![0.0; c.holes() + 1];
+        for i in (0..c.holes()).rev() {
+            r[i] = r[i + 1] + c.transit_s[i] + c.drill_s[i];
+        }
+        r
+    });
     let last = [acts[0] - 1, acts[1] - 1];
     let mut cur = [0usize; BOOMS];
     let mut start: [Vec<f64>; BOOMS] = [vec![0.0; acts[0]], vec![0.0; acts[1]]];
@@ -62,8 +97,22 @@ pub fn walk_cells<C: Cells>(
         }
     };
     if !finishable.at(cells, cur) {
-        return None;
+        return WalkEnd::Unfinishable;
     }
+    // Boom k standing at activity j since `at`: the least end of its last hole.
+    let least_end = |k: usize, j: usize, at: f64| {
+        let m = chains[k].holes();
+        if m == 0 {
+            0.0
+        } else if j == 0 {
+            rest[k][0]
+        } else {
+            // A stay (or, past the last one, the final park whose stay began at
+            // start[2m]): j = 2i + 2.
+            let i = (j / 2 - 1).min(m - 1);
+            at + chains[k].drill_s[i] + rest[k][i + 1]
+        }
+    };
     while cur[0] < last[0] || cur[1] < last[1] {
         let mut best: Option<(f64, usize)> = None;
         for k in 0..BOOMS {
@@ -108,11 +157,21 @@ pub fn walk_cells<C: Cells>(
             }
         }
         // A finishable state always has a step into one; this only guards the invariant.
-        let (t, k) = best?;
+        let Some((t, k)) = best else {
+            return WalkEnd::Unfinishable;
+        };
         let j = cur[k];
         start[k][j + 1] = t;
         start[k][j + 2] = t + chains[k].transit_s[j / 2];
         cur[k] = j + 2;
+        let stay = |k: usize| {
+            // The final park's stay is the last hole's.
+            let j = cur[k].min(acts[k].saturating_sub(3));
+            least_end(k, cur[k], start[k][j])
+        };
+        if stop([stay(0), stay(1)]) {
+            return WalkEnd::Stopped;
+        }
     }
-    Some(start)
+    WalkEnd::Times(start)
 }

@@ -31,7 +31,7 @@ use super::super::pipeline::PlanError;
 use super::super::sequence::events::{Activity, BoomChain};
 use super::super::sequence::grid::{Cells, ConflictTable};
 use super::super::sequence::model::BOOMS;
-use super::super::sequence::safe_search::{ChainConflicts, SafeCost, walk_cost_cells};
+use super::super::sequence::safe_search::{ChainConflicts, SafeCost, walk_beats, walk_cost_cells};
 use super::super::targets::Target;
 use crate::rig::{JointVector, Side};
 
@@ -431,6 +431,23 @@ impl ChainConflicts for ActivityClearance<'_> {
         let mut cost = walk_cost_cells(chains, &mut view);
         cost.bad_moves = self.bad_moves(orders);
         Ok(cost)
+    }
+
+    /// The walk stops as soon as the candidate cannot beat `incumbent` ([`walk_beats`]).
+    fn screen(
+        &mut self,
+        orders: &[Vec<usize>; BOOMS],
+        chains: &[BoomChain; BOOMS],
+        incumbent: &SafeCost,
+    ) -> Result<bool, PlanError> {
+        let spots = self.chain_spots(orders, chains, false)?;
+        let bad_moves = self.bad_moves(orders);
+        let mut view = View {
+            oracle: self,
+            spots: &spots,
+            last: [chains[0].activities() - 1, chains[1].activities() - 1],
+        };
+        Ok(walk_beats(chains, &mut view, bad_moves, incumbent))
     }
 
     fn bad_moves(&self, orders: &[Vec<usize>; BOOMS]) -> usize {
