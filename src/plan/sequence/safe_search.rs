@@ -547,4 +547,54 @@ mod tests {
         all.sort_unstable();
         assert_eq!(all, (0..7).collect::<Vec<_>>());
     }
+
+    proptest::proptest! {
+        /// The screening's early stop never changes its verdict: `walk_beats` is the full
+        /// walk's cost compared with the incumbent, for incumbents around that cost.
+        #[test]
+        fn a_stopped_screening_walk_gives_the_full_walks_verdict(
+            holes in (0usize..6, 0usize..6),
+            density in 0.0f64..0.5,
+            seed in 0u64..u64::MAX,
+            enforce in proptest::bool::ANY,
+            bad in 0usize..3,
+            inc_bad in 0usize..3,
+            inc_parks in proptest::bool::ANY,
+            shift in proptest::sample::select(vec![-5.0, -1e-7, -1e-10, 0.0, 1e-10, 1e-7, 5.0]),
+            sum_shift in proptest::sample::select(vec![-3.0, 0.0, 3.0]),
+        ) {
+            let unit = |i: u64| {
+                let h = (seed ^ i).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+                (h >> 11) as f64 / (1u64 << 53) as f64
+            };
+            let chain = |k: u64, m: usize| BoomChain {
+                drill_s: (0..m as u64).map(|i| 50.0 + 50.0 * unit(100 * k + i)).collect(),
+                transit_s: if m == 0 {
+                    Vec::new()
+                } else {
+                    (0..=m as u64).map(|i| 5.0 + 20.0 * unit(1000 + 100 * k + i)).collect()
+                },
+            };
+            let chains = [chain(0, holes.0), chain(1, holes.1)];
+            let mut table = ConflictTable::from_fn(&chains, |a, b| {
+                unit(5000 + ((a as u64) << 20 | b as u64)) < density
+            });
+            table.enforce_parks = enforce;
+            let mut full = walk_cost_cells(&chains, &mut &table);
+            full.bad_moves = bad;
+            let incumbent = SafeCost {
+                bad_moves: inc_bad,
+                parks_enforced: inc_parks,
+                makespan_s: if full.makespan_s.is_finite() { full.makespan_s + shift } else { 1e4 },
+                finish_s: [
+                    full.finish_s[0].min(1e4) + shift + sum_shift,
+                    full.finish_s[1].min(1e4) + shift,
+                ],
+            };
+            proptest::prop_assert_eq!(
+                walk_beats(&chains, &mut &table, bad, &incumbent),
+                full.better_than(&incumbent)
+            );
+        }
+    }
 }
