@@ -106,9 +106,6 @@ impl ClearanceModel {
         other: Option<&PosedBoom>,
         step_mm: f64,
     ) -> Result<MotionClearance, ClearanceError> {
-        if !(step_mm.is_finite() && step_mm > 0.0) {
-            return Err(ClearanceError::Step(step_mm));
-        }
         self.motion_by(side, from, to, step_mm, false, |posed| {
             self.worst(posed, other)
         })
@@ -125,9 +122,6 @@ impl ClearanceModel {
         other: &PosedBoom,
         step_mm: f64,
     ) -> Result<MotionClearance, ClearanceError> {
-        if !(step_mm.is_finite() && step_mm > 0.0) {
-            return Err(ClearanceError::Step(step_mm));
-        }
         self.motion_by(side, from, to, step_mm, false, |posed| {
             self.boom_to_boom(posed, other)
         })
@@ -144,9 +138,6 @@ impl ClearanceModel {
         other: &PosedBoom,
         step_mm: f64,
     ) -> Result<bool, ClearanceError> {
-        if !(step_mm.is_finite() && step_mm > 0.0) {
-            return Err(ClearanceError::Step(step_mm));
-        }
         let m = self.motion_by(side, from, to, step_mm, true, |posed| {
             self.boom_to_boom(posed, other)
         })?;
@@ -172,6 +163,9 @@ impl ClearanceModel {
         verdict_only: bool,
         query: impl Fn(&PosedBoom) -> Clearance,
     ) -> Result<MotionClearance, ClearanceError> {
+        if !(step_mm.is_finite() && step_mm > 0.0) {
+            return Err(ClearanceError::Step(step_mm));
+        }
         let bound = match side {
             Side::Left => &self.bound_left,
             Side::Right => &self.bound_right,

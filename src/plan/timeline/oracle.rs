@@ -388,6 +388,26 @@ impl<'a> ActivityClearance<'a> {
         }
     }
 
+    /// `walk` run on a [`View`] of the chains' spots (settled first when `exact`), with the
+    /// orders' bad moves (the walk only reads the cache, so they are the same before and
+    /// after it).
+    fn walk_with<R>(
+        &mut self,
+        orders: &[Vec<usize>; BOOMS],
+        chains: &[BoomChain; BOOMS],
+        exact: bool,
+        walk: impl FnOnce(&mut View<'_, '_>, usize) -> R,
+    ) -> Result<R, PlanError> {
+        let spots = self.chain_spots(orders, chains, exact)?;
+        let bad_moves = self.bad_moves(orders);
+        let mut view = View {
+            oracle: self,
+            spots: &spots,
+            last: [chains[0].activities() - 1, chains[1].activities() - 1],
+        };
+        Ok(walk(&mut view, bad_moves))
+    }
+
     /// Row `left` of a table against the right chain's spots `right`: 1 where they conflict.
     /// What is not known (a move not boxed yet, or a pair not settled) counts as clear.
     fn fill_row(&self, left: Spot, right: &[Spot], row: &mut [u8]) {
@@ -422,15 +442,11 @@ impl ChainConflicts for ActivityClearance<'_> {
         chains: &[BoomChain; BOOMS],
         exact: bool,
     ) -> Result<SafeCost, PlanError> {
-        let spots = self.chain_spots(orders, chains, exact)?;
-        let mut view = View {
-            oracle: self,
-            spots: &spots,
-            last: [chains[0].activities() - 1, chains[1].activities() - 1],
-        };
-        let mut cost = walk_cost_cells(chains, &mut view);
-        cost.bad_moves = self.bad_moves(orders);
-        Ok(cost)
+        self.walk_with(orders, chains, exact, |view, bad_moves| {
+            let mut cost = walk_cost_cells(chains, view);
+            cost.bad_moves = bad_moves;
+            cost
+        })
     }
 
     /// The walk stops as soon as the candidate cannot beat `incumbent` ([`walk_beats`]).
@@ -440,14 +456,9 @@ impl ChainConflicts for ActivityClearance<'_> {
         chains: &[BoomChain; BOOMS],
         incumbent: &SafeCost,
     ) -> Result<bool, PlanError> {
-        let spots = self.chain_spots(orders, chains, false)?;
-        let bad_moves = self.bad_moves(orders);
-        let mut view = View {
-            oracle: self,
-            spots: &spots,
-            last: [chains[0].activities() - 1, chains[1].activities() - 1],
-        };
-        Ok(walk_beats(chains, &mut view, bad_moves, incumbent))
+        self.walk_with(orders, chains, false, |view, bad_moves| {
+            walk_beats(chains, view, bad_moves, incumbent)
+        })
     }
 
     fn bad_moves(&self, orders: &[Vec<usize>; BOOMS]) -> usize {
