@@ -23,11 +23,18 @@ impl Decoded {
     /// The search's objective, lexicographic: makespan first, then the sum of finishes (which
     /// rewards shortening the non-critical boom and breaks the makespan's plateaus).
     pub fn better_than(&self, other: &Decoded) -> bool {
-        const EPS_S: f64 = 1e-9;
         let sum = |d: &Decoded| d.finish_s[0] + d.finish_s[1];
-        self.makespan_s < other.makespan_s - EPS_S
-            || (self.makespan_s <= other.makespan_s + EPS_S && sum(self) < sum(other) - EPS_S)
+        earlier(self.makespan_s, sum(self), other.makespan_s, sum(other))
     }
+}
+
+/// The searches' comparison of finishes, lexicographic with a 1e-9 s tolerance: whether
+/// (`makespan_s`, `sum_s`) beats (`than_makespan_s`, `than_sum_s`), the makespan first, then
+/// the sum of the booms' finishes.
+pub(crate) fn earlier(makespan_s: f64, sum_s: f64, than_makespan_s: f64, than_sum_s: f64) -> bool {
+    const EPS_S: f64 = 1e-9;
+    makespan_s < than_makespan_s - EPS_S
+        || (makespan_s <= than_makespan_s + EPS_S && sum_s < than_sum_s - EPS_S)
 }
 
 /// One placement of a run.
@@ -328,13 +335,14 @@ fn own_work_s(p: &Problem, k: usize, mut prev: Option<usize>, order: &[usize]) -
 /// [`Decoded::better_than`]'s tolerance, and a further [`BOUND_SLACK_S`] for the rounding of
 /// the running sums).
 fn cannot_beat(free_s: [f64; BOOMS], ahead_s: [f64; BOOMS], inc: &Decoded) -> bool {
-    const EPS_S: f64 = 1e-9;
     let least = |k: usize| free_s[k] + ahead_s[k] - BOUND_SLACK_S;
-    let makespan = least(0).max(least(1));
-    let sum = least(0) + least(1);
     let inc_sum = inc.finish_s[0] + inc.finish_s[1];
-    makespan > inc.makespan_s + EPS_S
-        || (makespan >= inc.makespan_s - EPS_S && sum >= inc_sum - EPS_S)
+    !earlier(
+        least(0).max(least(1)),
+        least(0) + least(1),
+        inc.makespan_s,
+        inc_sum,
+    )
 }
 
 /// Allowance for the rounding of the work still ahead (a running difference of sums), s.

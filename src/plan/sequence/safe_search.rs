@@ -36,6 +36,7 @@
 //! Nearest is by round-trip move time ([`super::search::near_lists`]). Every candidate keeps
 //! each hole on a boom that reaches it.
 
+use super::decode::earlier;
 use super::events::BoomChain;
 use super::grid::{Cells, ConflictTable};
 use super::model::{BOOMS, Problem};
@@ -196,12 +197,13 @@ impl SafeCost {
         if !self.makespan_s.is_finite() {
             return false;
         }
-        let (mk, sum) = (
+        let self_sum = self.finish_s[0] + self.finish_s[1];
+        !earlier(
             least_s[0].max(least_s[1]) - slack_s,
             least_s[0] + least_s[1] - slack_s,
-        );
-        let self_sum = self.finish_s[0] + self.finish_s[1];
-        !(mk < self.makespan_s - EPS_S || (mk <= self.makespan_s + EPS_S && sum < self_sum - EPS_S))
+            self.makespan_s,
+            self_sum,
+        )
     }
 
     /// The search's objective: fewest bad moves first, then parks enforced, then the
@@ -217,8 +219,7 @@ impl SafeCost {
             return self.parks_enforced && self.makespan_s.is_finite();
         }
         let sum = |c: &SafeCost| c.finish_s[0] + c.finish_s[1];
-        self.makespan_s < other.makespan_s - EPS_S
-            || (self.makespan_s <= other.makespan_s + EPS_S && sum(self) < sum(other) - EPS_S)
+        earlier(self.makespan_s, sum(self), other.makespan_s, sum(other))
     }
 }
 
@@ -265,22 +266,20 @@ fn walk_cost_until(
             WalkEnd::Stopped => return None,
             WalkEnd::Unfinishable => continue,
         };
-        {
-            let finish_s: [f64; BOOMS] = std::array::from_fn(|k| {
-                let m = chains[k].holes();
-                if m == 0 {
-                    0.0
-                } else {
-                    times[k][2 * m] + chains[k].drill_s[m - 1]
-                }
-            });
-            return Some(SafeCost {
-                bad_moves: 0,
-                parks_enforced: enforce,
-                makespan_s: finish_s[0].max(finish_s[1]),
-                finish_s,
-            });
-        }
+        let finish_s: [f64; BOOMS] = std::array::from_fn(|k| {
+            let m = chains[k].holes();
+            if m == 0 {
+                0.0
+            } else {
+                times[k][2 * m] + chains[k].drill_s[m - 1]
+            }
+        });
+        return Some(SafeCost {
+            bad_moves: 0,
+            parks_enforced: enforce,
+            makespan_s: finish_s[0].max(finish_s[1]),
+            finish_s,
+        });
     }
     Some(SafeCost::NONE)
 }

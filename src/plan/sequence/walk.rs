@@ -99,20 +99,6 @@ pub fn walk_cells_until<C: Cells>(
     if !finishable.at(cells, cur) {
         return WalkEnd::Unfinishable;
     }
-    // Boom k standing at activity j since `at`: the least end of its last hole.
-    let least_end = |k: usize, j: usize, at: f64| {
-        let m = chains[k].holes();
-        if m == 0 {
-            0.0
-        } else if j == 0 {
-            rest[k][0]
-        } else {
-            // A stay (or, past the last one, the final park whose stay began at
-            // start[2m]): j = 2i + 2.
-            let i = (j / 2 - 1).min(m - 1);
-            at + chains[k].drill_s[i] + rest[k][i + 1]
-        }
-    };
     while cur[0] < last[0] || cur[1] < last[1] {
         let mut best: Option<(f64, usize)> = None;
         for k in 0..BOOMS {
@@ -164,14 +150,26 @@ pub fn walk_cells_until<C: Cells>(
         start[k][j + 1] = t;
         start[k][j + 2] = t + chains[k].transit_s[j / 2];
         cur[k] = j + 2;
-        let stay = |k: usize| {
-            // The final park's stay is the last hole's.
-            let j = cur[k].min(acts[k].saturating_sub(3));
-            least_end(k, cur[k], start[k][j])
-        };
-        if stop([stay(0), stay(1)]) {
+        if stop(std::array::from_fn(|k| {
+            least_end(&chains[k], &rest[k], cur[k], &start[k])
+        })) {
             return WalkEnd::Stopped;
         }
     }
     WalkEnd::Times(start)
+}
+
+/// The least end of `chain`'s last hole with the boom standing at activity `j` (started at
+/// `start[j]`), `rest` its moves and drilling from each transit on.
+fn least_end(chain: &BoomChain, rest: &[f64], j: usize, start: &[f64]) -> f64 {
+    let m = chain.holes();
+    if m == 0 {
+        0.0
+    } else if j == 0 {
+        rest[0]
+    } else {
+        // Stay i is activity 2i + 2; past the last one, the final park counts from it.
+        let i = (j / 2 - 1).min(m - 1);
+        start[2 * i + 2] + chain.drill_s[i] + rest[i + 1]
+    }
 }
