@@ -321,3 +321,84 @@ fn swept_boxes_hold_every_configuration_of_the_move() {
     }
     assert_eq!(checked, 2 * 40 * 401);
 }
+
+#[test]
+fn move_vs_standing_gives_the_motion_checks_verdict() {
+    // Random moves of the left boom against the right boom standing still: every rule but
+    // the swept boxes' (a sound clear of its own) gives the sampled motion check's verdict.
+    // Every other move has both boom margins raised so that its worst sample's slack lands
+    // in [0, 12) mm, where the check's verdict turns on its samples (step/2 = 10 mm).
+    use jumbo::plan::clearance::{BoomBoxes, DecidedBy, SweptMove, move_vs_standing};
+    let s = paper_scene();
+    let paper = model(&s, &ClearanceGeometry::paper());
+    let step = DEFAULT_MOTION_STEP_MM;
+    let mut state = 0x9e37_79b9_7f4a_7c15u64;
+    let mut unit = || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut by = std::collections::BTreeMap::new();
+    for case in 0..1200 {
+        let mut q = |side: Side| -> JointVector {
+            let boom = s.rig.boom(side);
+            std::array::from_fn(|i| {
+                let j = &boom.joints[i];
+                j.min + unit() * (j.max - j.min)
+            })
+        };
+        let (a, far, other) = (q(Side::Left), q(Side::Left), q(Side::Right));
+        // Every third move is short, as between neighbouring holes.
+        let b: JointVector = if case % 3 == 0 {
+            std::array::from_fn(|i| a[i] + 0.05 * (far[i] - a[i]))
+        } else {
+            far
+        };
+        let m = if case % 2 == 0 {
+            paper.clone()
+        } else {
+            let po = paper.pose(Side::Right, &other).unwrap();
+            let worst = paper
+                .motion_vs_boom(Side::Left, &a, &b, &po, step)
+                .unwrap()
+                .worst
+                .1
+                .slack_mm();
+            if !(0.0..400.0).contains(&worst) {
+                continue;
+            }
+            let mut g = ClearanceGeometry::paper();
+            let raise = worst - 12.0 * unit();
+            g.margins.boom_to_boom_mm += raise;
+            g.margins.arm_to_arm_mm += raise;
+            model(&s, &g)
+        };
+        let (pa, pb) = (
+            m.pose(Side::Left, &a).unwrap(),
+            m.pose(Side::Left, &b).unwrap(),
+        );
+        let po = m.pose(Side::Right, &other).unwrap();
+        let ends = [&pa, &pb].map(|p| m.boom_to_boom(p, &po).slack_mm());
+        let mut mv = SweptMove::new(&m, Side::Left, (&a, &pa), (&b, &pb));
+        let (clash, how) =
+            move_vs_standing(&m, step, true, &mut mv, ends, &po, &BoomBoxes::of(&po)).unwrap();
+        *by.entry((how, clash)).or_insert(0) += 1;
+        if !matches!(how, DecidedBy::Boxes | DecidedBy::End) {
+            let clear = m
+                .motion_vs_boom_is_clear(Side::Left, &a, &b, &po, step)
+                .unwrap();
+            assert_eq!(clash, !clear, "{how:?}: {a:?} → {b:?} against {other:?}");
+        }
+    }
+    // Every rule that can fail had its say.
+    for key in [
+        (DecidedBy::Bisection, true),
+        (DecidedBy::Bisection, false),
+        (DecidedBy::Probe, true),
+        (DecidedBy::Motion, true),
+        (DecidedBy::Motion, false),
+    ] {
+        assert!(by.get(&key).is_some_and(|&n| n >= 5), "{key:?}: {by:?}");
+    }
+}

@@ -227,7 +227,7 @@ fn the_pruned_transit_conflicts_are_the_brute_force_conflicts() {
     let (rig, site, pattern) = (paper_rig(), paper_site(), pattern());
     let ctx = Context::new(&rig, &site, &pattern, NoiseModel::default(), vec![]).unwrap();
     let spec = spec(Axis::Uniform { lo: 0.0, hi: 800.0 }, 4);
-    let mut saved = false;
+    let (mut saved, mut probed) = (false, false);
     for i in 0..spec.len() as u64 {
         let scenario = spec.scenario(i, &mut Stream::for_scenario(11, i));
         let pose = scenario.carriage_in_face(&rig, &ctx.tracks);
@@ -241,10 +241,13 @@ fn the_pruned_transit_conflicts_are_the_brute_force_conflicts() {
         assert_eq!(p.transits.transit_transit, b.transits.transit_transit);
         assert!(b.transits.transit_stay > 0 && b.transits.transit_transit > 0);
         saved |= p.transits.motion_checks < b.transits.motion_checks;
+        probed |= p.transits.probes > 0;
+        assert_eq!(b.transits.probes, 0, "the brute force probed");
         let same = |x: f64, y: f64| (x.is_nan() && y.is_nan()) || (x - y).abs() < 1e-9;
         assert!(same(p.makespan_s(), b.makespan_s()), "scenario {i}");
     }
     assert!(saved, "the certificates never saved a motion check");
+    assert!(probed, "the probe never decided a pair");
 }
 
 #[test]

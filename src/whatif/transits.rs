@@ -51,6 +51,8 @@ pub struct TransitCounts {
     pub fine_boxes: usize,
     /// `motion_vs_boom` checks run.
     pub motion_checks: usize,
+    /// Pairs the probe near the bisection's tight end found in conflict.
+    pub probes: usize,
 }
 
 /// What [`transit_conflicts`] needs of one boom.
@@ -220,6 +222,7 @@ impl Ctx<'_> {
         )?;
         counts.fine_boxes += usize::from(!had_fine && t.mv.has_fine());
         counts.motion_checks += usize::from(by == DecidedBy::Motion);
+        counts.probes += usize::from(by == DecidedBy::Probe);
         Ok(clash)
     }
 

@@ -2,7 +2,8 @@
 //! rule both the plan's timeline oracle and the what-if apply. Rules 1 and 2 and the
 //! bisection give the sampled motion check's own verdict; rule 3 is a sound clear in its own
 //! right (boxes apart prove the slack ≥ 0 everywhere, though the check could still call a
-//! move with a slack below step/2 unclear). Only what none decides goes to the check.
+//! move with a slack below step/2 unclear); rule 5 gives the check's verdict too. Only what
+//! none decides goes to the check.
 //!
 //! The rules, in order ([`move_vs_standing`]):
 //! 1. an end of the move already breaks a margin: **conflict** (the ends are on the move);
@@ -11,7 +12,9 @@
 //! 3. the move's swept boxes ([`SweptMove::fine`]) are apart from the standing boxes:
 //!    **clear**;
 //! 4. the bisection below decides, when it can;
-//! 5. else [`ClearanceModel::motion_vs_boom`]: a conflict unless it certifies the move clear.
+//! 5. when it stopped at a tight end, the probe below looks near it for a configuration that
+//!    breaks the margin: **conflict** if it finds one;
+//! 6. else [`ClearanceModel::motion_vs_boom`]: a conflict unless it certifies the move clear.
 //!
 //! **The bisection** (rule 4) splits [0, 1] at dyadic t (solids cached on the move, shared by
 //! every standing configuration it meets), solid pair by solid pair (a pair cleared on a
@@ -40,6 +43,15 @@
 //! than the margin, or a clearing end within D + deviation of it, would both put the slack
 //! there above that), so the bisection could only end undecided or on a configuration that
 //! breaks the margin, and the motion check reports a conflict then too.
+//!
+//! **The probe** (rule 5). Most such tight pairs are conflicts of the motion check, and about
+//! half of them pass through a configuration below the margin near the tight end. A short
+//! pattern search over dyadic t around it (strides halving from the tight piece's length,
+//! [`PROBE_EVALUATIONS`] distances of the tight solid pair at most, solids cached on the
+//! move) looks for one with a slack below −1e-6 mm; the motion check's lower bound is a
+//! guarantee, so it would report that move unclear too, and the probe gives its verdict at
+//! a fraction of its samples (about 80 on the what-if's tight pairs). When the probe finds
+//! none, the motion check decides.
 
 use super::ClearanceError;
 use super::boom_solids::PosedBoom;
@@ -51,7 +63,7 @@ use super::swept::{MAX_LEVEL, SweptMove, deviation_mm, t_piece};
 const TOL_MM: f64 = 1e-6;
 
 /// Which rule decided a move against a standing configuration.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum DecidedBy {
     /// An end breaks a margin (rule 1).
     End,
@@ -61,7 +73,9 @@ pub enum DecidedBy {
     Boxes,
     /// The bisection's certificates (rule 4).
     Bisection,
-    /// The sampled motion check (rule 5).
+    /// A configuration near the bisection's tight end breaks the margin (rule 5).
+    Probe,
+    /// The sampled motion check (rule 6).
     Motion,
 }
 
@@ -88,8 +102,18 @@ pub fn move_vs_standing(
     if model.boxes_apart(mv.fine(model, step_mm)?, other_boxes) {
         return Ok((false, DecidedBy::Boxes));
     }
-    if bisection && let Some(c) = bisect(model, step_mm, mv, other, other_boxes)? {
-        return Ok((c, DecidedBy::Bisection));
+    let mut tight = None;
+    if bisection {
+        match bisect(model, step_mm, mv, other, other_boxes)? {
+            Bisected::Decided(c) => return Ok((c, DecidedBy::Bisection)),
+            Bisected::Tight(k, bit, level) => tight = Some((k, bit, level)),
+            Bisected::Undecided => {}
+        }
+    }
+    if let Some((k, bit, level)) = tight
+        && probe(model, mv, other, k, bit, level)?
+    {
+        return Ok((true, DecidedBy::Probe));
     }
     let clear = model.motion_vs_boom_is_clear(mv.side, &mv.from, &mv.to, other, step_mm)?;
     Ok((!clear, DecidedBy::Motion))
@@ -103,26 +127,41 @@ fn vertex_shift_mm(a: &PosedBoom, b: &PosedBoom, solid: usize) -> f64 {
     (0..n).map(|k| (vb[k] - va[k]).length()).fold(0.0, f64::max)
 }
 
+/// The margin of solid pair `bit` (moving solid bit / 4 against standing solid bit % 4;
+/// solid 0 is the arm), mm.
+fn pair_margin_mm(model: &ClearanceModel, bit: usize) -> f64 {
+    let m = model.margins();
+    if bit == 0 {
+        m.arm_to_arm_mm
+    } else {
+        m.boom_to_boom_mm
+    }
+}
+
+/// What the bisection found.
+enum Bisected {
+    /// A conflict (`true`) or clear (`false`).
+    Decided(bool),
+    /// Undecided at a piece's end (dyadic key) where a pair (bit) measured a slack within
+    /// step/2 of its margin, on a piece of the level given.
+    Tight(u64, usize, u32),
+    /// A piece too short to split.
+    Undecided,
+}
+
 /// Rule 4 (module docs): bisects [0, 1] at dyadic t until a measured slack below −1e-6 mm at
-/// a piece's end (`Some(true)`), every pair cleared on every piece (`Some(false)`), or a
-/// piece too short to split (`None`: undecided).
+/// a piece's end (a conflict), every pair cleared on every piece (clear), a measured slack
+/// within step/2 of the margin, or a piece too short to split.
 fn bisect(
     model: &ClearanceModel,
     step_mm: f64,
     t: &mut SweptMove,
     other: &PosedBoom,
     other_boxes: &BoomBoxes,
-) -> Result<Option<bool>, ClearanceError> {
+) -> Result<Bisected, ClearanceError> {
     let need = step_mm / 2.0 + TOL_MM;
     let least_mm = step_mm / 4.0;
-    let m = model.margins();
-    let margin = |i: usize, j: usize| {
-        if i == 0 && j == 0 {
-            m.arm_to_arm_mm
-        } else {
-            m.boom_to_boom_mm
-        }
-    };
+    let margin = |i: usize, j: usize| pair_margin_mm(model, 4 * i + j);
     let full = 1u64 << MAX_LEVEL;
     // Capsule lower bounds and measured distances at each end a piece has, by solid pair
     // (NaN until needed). Every end is a grid point or the midpoint of one split, so the
@@ -149,7 +188,7 @@ fn bisect(
             }
         }
         let (Some((pa, ba)), Some((pb, bb))) = (t.posed(ends[0]), t.posed(ends[1])) else {
-            return Ok(None);
+            return Ok(Bisected::Undecided);
         };
         let mut shift = [f64::NAN; 4];
         for bit in 0..16 {
@@ -186,11 +225,11 @@ fn bisect(
                     *d = p.solids()[si].signed_distance(o);
                 }
                 if *d - margin(si, sj) < -TOL_MM {
-                    return Ok(Some(true));
+                    return Ok(Bisected::Decided(true));
                 }
                 if *d - margin(si, sj) < need {
                     // No piece with this end can clear this pair (module docs): undecided.
-                    return Ok(None);
+                    return Ok(Bisected::Tight(slots[e].key, bit, level));
                 }
                 if *d >= req {
                     active &= !(1 << bit);
@@ -202,14 +241,64 @@ fn bisect(
             continue;
         }
         if t.travel_mm * dt <= least_mm || level >= MAX_LEVEL {
-            return Ok(None);
+            return Ok(Bisected::Undecided);
         }
         let mid = slots.len();
         slots.push(EndSlot::new((2 * i + 1) << (MAX_LEVEL - level - 1)));
         stack.push((level + 1, 2 * i + 1, active, [mid, piece_slots[1]]));
         stack.push((level + 1, 2 * i, active, [piece_slots[0], mid]));
     }
-    Ok(Some(false))
+    Ok(Bisected::Decided(false))
+}
+
+/// Evaluations of [`probe`] at most.
+const PROBE_EVALUATIONS: usize = 6;
+
+/// Looks near the dyadic key `k0`, where solid pair `bit` came within step/2 of its margin
+/// (on a bisection piece of level `level`), for a configuration of the move whose slack for
+/// that pair is below −1e-6 mm: a pattern search over dyadic keys with halving strides.
+/// `true` when it finds one: the motion check's lower bound is a guarantee, so it would call
+/// the move unclear too.
+fn probe(
+    model: &ClearanceModel,
+    t: &mut SweptMove,
+    other: &PosedBoom,
+    k0: u64,
+    bit: usize,
+    level: u32,
+) -> Result<bool, ClearanceError> {
+    let (si, sj) = (bit / 4, bit % 4);
+    let margin = pair_margin_mm(model, bit);
+    let o = &other.solids()[sj];
+    let full = 1u64 << MAX_LEVEL;
+    let slack = |t: &mut SweptMove, k: u64| -> Result<f64, ClearanceError> {
+        t.pose_at_key(model, k)?;
+        Ok(t.posed(k).map_or(f64::INFINITY, |(p, _)| {
+            p.solids()[si].signed_distance(o) - margin
+        }))
+    };
+    let (mut c, mut fc) = (k0, slack(t, k0)?);
+    let mut h = 1u64 << (MAX_LEVEL - level.min(MAX_LEVEL));
+    let mut evaluations = 0;
+    while h >= 1 && evaluations < PROBE_EVALUATIONS {
+        let mut best = (c, fc);
+        for k in [c.saturating_sub(h), (c + h).min(full)] {
+            if k == c {
+                continue;
+            }
+            evaluations += 1;
+            let f = slack(t, k)?;
+            if f < -TOL_MM {
+                return Ok(true);
+            }
+            if f < best.1 {
+                best = (k, f);
+            }
+        }
+        (c, fc) = best;
+        h /= 2;
+    }
+    Ok(false)
 }
 
 /// What the bisection measured at one end of its pieces, per solid pair (bit 4 i + j for
