@@ -187,7 +187,12 @@ struct Lin {
 
 impl Solver<'_> {
     fn linearise(&self, chain: &Chain, span: &JointVector) -> Lin {
-        let (r, mut jac) = self.task.linearise(chain);
+        self.complete(chain, self.task.residual(chain), span)
+    }
+
+    /// The linearisation at `chain` whose residual `r` is known.
+    fn complete(&self, chain: &Chain, r: SVector<f64, ROWS>, span: &JointVector) -> Lin {
+        let mut jac = self.task.jacobian(chain);
         for (i, s) in span.iter().enumerate() {
             jac.column_mut(i).scale_mut(*s);
         }
@@ -222,9 +227,13 @@ impl Solver<'_> {
                 };
                 let step = constrained_step(&lin.jac, &lin.r, mu, None, &b);
                 let trial: JointVector = std::array::from_fn(|i| q[i] + step[i]);
-                let trial_lin = self.linearise(&self.boom.chain(&trial), &span);
-                let trial_cost = trial_lin.r.norm_squared();
+                // Most rejected trials are a failing descent's: judge by the residual
+                // alone, and linearise only what is kept.
+                let trial_chain = self.boom.chain(&trial);
+                let trial_r = self.task.residual(&trial_chain);
+                let trial_cost = trial_r.norm_squared();
                 if trial_cost < cost {
+                    let trial_lin = self.complete(&trial_chain, trial_r, &span);
                     // A target out of reach ends in a slow crawl: stop after three
                     // iterations that each gain less than 0.1 %.
                     stalled = if trial_cost > 0.999 * cost {

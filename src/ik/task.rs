@@ -5,7 +5,7 @@
 //! Each [`Row`] is linear in either a point fixed on the feed or the feed axis Z_6, which
 //! keeps the residual and its Jacobian exact and cheap.
 
-use nalgebra::{SMatrix, SVector, Vector3};
+use nalgebra::{Matrix3x6, SMatrix, SVector, Vector3};
 
 use crate::kinematics::fk::Chain;
 
@@ -94,31 +94,55 @@ impl Task {
 
     /// Weighted residuals and their Jacobian at `chain`.
     pub fn linearise(&self, chain: &Chain) -> (SVector<f64, ROWS>, SMatrix<f64, ROWS, 6>) {
+        (self.residual(chain), self.jacobian(chain))
+    }
+
+    /// The weighted residuals at `chain` alone: what a trial step needs to be judged.
+    pub fn residual(&self, chain: &Chain) -> SVector<f64, ROWS> {
         let feed = chain.feed_in_base();
         let z6 = feed.rotation.matrix().column(2).into_owned();
-        let mut r = SVector::<f64, ROWS>::zeros();
+        SVector::<f64, ROWS>::from_fn(|k, _| match self.rows[k] {
+            Row::Point {
+                on_feed,
+                dir,
+                target,
+            } => {
+                let p = feed * nalgebra::Point3::from(on_feed);
+                dir.dot(&p.coords) - target
+            }
+            Row::Axis { dir, target } => AXIS_WEIGHT_MM * (dir.dot(&z6) - target),
+        })
+    }
+
+    /// The Jacobian of [`Self::residual`] at `chain` (a point's Jacobian computed once for
+    /// rows that share it).
+    pub fn jacobian(&self, chain: &Chain) -> SMatrix<f64, ROWS, 6> {
+        let feed = chain.feed_in_base();
+        let z6 = feed.rotation.matrix().column(2).into_owned();
         let mut jac = SMatrix::<f64, ROWS, 6>::zeros();
         let mut z_jac = None;
+        let mut p_jac: Option<(Vector3<f64>, Matrix3x6<f64>)> = None;
         for (k, row) in self.rows.iter().enumerate() {
             match *row {
-                Row::Point {
-                    on_feed,
-                    dir,
-                    target,
-                } => {
-                    let p = feed * nalgebra::Point3::from(on_feed);
-                    r[k] = dir.dot(&p.coords) - target;
-                    let jp = chain.point_jacobian(&p.coords);
+                Row::Point { on_feed, dir, .. } => {
+                    let jp = match p_jac {
+                        Some((at, jp)) if at == on_feed => jp,
+                        _ => {
+                            let p = feed * nalgebra::Point3::from(on_feed);
+                            let jp = chain.point_jacobian(&p.coords);
+                            p_jac = Some((on_feed, jp));
+                            jp
+                        }
+                    };
                     jac.set_row(k, &(dir.transpose() * jp));
                 }
-                Row::Axis { dir, target } => {
-                    r[k] = AXIS_WEIGHT_MM * (dir.dot(&z6) - target);
+                Row::Axis { dir, .. } => {
                     let jz = *z_jac.get_or_insert_with(|| chain.direction_jacobian(&z6));
                     jac.set_row(k, &(AXIS_WEIGHT_MM * dir.transpose() * jz));
                 }
             }
         }
-        (r, jac)
+        jac
     }
 
     /// The unweighted error at `chain`, split into position and angle.
