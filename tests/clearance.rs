@@ -327,7 +327,8 @@ fn move_vs_standing_gives_the_motion_checks_verdict() {
     // Random moves of the left boom against the right boom standing still: every rule but
     // the swept boxes' (a sound clear of its own) gives the sampled motion check's verdict.
     // Every other move has both boom margins raised so that its worst sample's slack lands
-    // in [0, 12) mm, where the check's verdict turns on its samples (step/2 = 10 mm).
+    // in [0, 12) mm, where the check's verdict turns on its samples (step/2 = 10 mm), half of
+    // those in [6, 11) mm, where an interval below step/2 is short.
     use jumbo::plan::clearance::{BoomBoxes, DecidedBy, SweptMove, move_vs_standing};
     let s = paper_scene();
     let paper = model(&s, &ClearanceGeometry::paper());
@@ -340,7 +341,7 @@ fn move_vs_standing_gives_the_motion_checks_verdict() {
         (state >> 11) as f64 / (1u64 << 53) as f64
     };
     let mut by = std::collections::BTreeMap::new();
-    for case in 0..1200 {
+    for case in 0..3000 {
         let mut q = |side: Side| -> JointVector {
             let boom = s.rig.boom(side);
             std::array::from_fn(|i| {
@@ -369,7 +370,12 @@ fn move_vs_standing_gives_the_motion_checks_verdict() {
                 continue;
             }
             let mut g = ClearanceGeometry::paper();
-            let raise = worst - 12.0 * unit();
+            let raise = worst
+                - if case % 4 == 1 {
+                    12.0 * unit()
+                } else {
+                    6.0 + 5.0 * unit()
+                };
             g.margins.boom_to_boom_mm += raise;
             g.margins.arm_to_arm_mm += raise;
             model(&s, &g)
@@ -396,6 +402,7 @@ fn move_vs_standing_gives_the_motion_checks_verdict() {
         (DecidedBy::Bisection, true),
         (DecidedBy::Bisection, false),
         (DecidedBy::Probe, true),
+        (DecidedBy::Narrow, true),
         (DecidedBy::Motion, true),
         (DecidedBy::Motion, false),
     ] {

@@ -241,8 +241,8 @@ fn the_pruned_transit_conflicts_are_the_brute_force_conflicts() {
         assert_eq!(p.transits.transit_transit, b.transits.transit_transit);
         assert!(b.transits.transit_stay > 0 && b.transits.transit_transit > 0);
         saved |= p.transits.motion_checks < b.transits.motion_checks;
-        probed |= p.transits.probes > 0;
-        assert_eq!(b.transits.probes, 0, "the brute force probed");
+        probed |= p.transits.tight_ends > 0;
+        assert_eq!(b.transits.tight_ends, 0, "the brute force probed");
         let same = |x: f64, y: f64| (x.is_nan() && y.is_nan()) || (x - y).abs() < 1e-9;
         assert!(same(p.makespan_s(), b.makespan_s()), "scenario {i}");
     }

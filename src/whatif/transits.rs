@@ -7,18 +7,18 @@
 //! q_a + t (q_b − q_a) between two configurations (park or hole); its *fine boxes* are
 //! `SweptMove::fine`, the timeline's swept boxes for the rig's `motion_step_mm` (`step`). A
 //! transit and the other boom standing somewhere (a stay or its park) conflict when an end
-//! of the move already breaks a margin; not when the ends' slacks add up to the move's travel bound M (the slack
-//! changes by at most M over the move); not when the fine boxes are apart from the
-//! standing configuration's exact boxes; else when `ClearanceModel::motion_vs_boom` does not
-//! certify the move clear. Two transits conflict when their fine boxes are not apart. Pairs
+//! of the move already breaks a margin; not when the ends' slacks add up to the move's
+//! travel bound M (the slack changes by at most M over the move); not when the fine boxes
+//! are apart from the standing configuration's exact boxes; else when
+//! `ClearanceModel::motion_vs_boom` does not certify the move clear. Two transits conflict when their fine boxes are not apart. Pairs
 //! with a park (the first and the last activity of a chain) are found the same way (a park
 //! against a stay or a park exactly) and returned apart, since the timeline enforces them
 //! only when the round can be finished that way. Stay against stay is
 //! [`super::conflicts`].
 //!
 //! **Deciding a pair**: [`crate::plan::clearance::certify::move_vs_standing`], the rule the
-//! timeline oracle applies too, whose certificates in front of the motion check each imply
-//! its verdict ([`Pruning::Coarse`]; [`Pruning::None`] skips the bisection and applies the
+//! timeline oracle applies too, whose certificates in front of the motion check (the
+//! bisection, and at its tight end a breach or a narrow interval) each imply its verdict ([`Pruning::Coarse`]; [`Pruning::None`] skips the bisection and applies the
 //! definition to every pair, the brute force the tests compare with). `tests/whatif_plan.rs`
 //! compares the two.
 
@@ -51,8 +51,9 @@ pub struct TransitCounts {
     pub fine_boxes: usize,
     /// `motion_vs_boom` checks run.
     pub motion_checks: usize,
-    /// Pairs the probe near the bisection's tight end found in conflict.
-    pub probes: usize,
+    /// Pairs decided at the bisection's tight end without the motion check (a breach or a
+    /// narrow interval, `plan::clearance::certify`'s rule 5).
+    pub tight_ends: usize,
 }
 
 /// What [`transit_conflicts`] needs of one boom.
@@ -222,7 +223,7 @@ impl Ctx<'_> {
         )?;
         counts.fine_boxes += usize::from(!had_fine && t.mv.has_fine());
         counts.motion_checks += usize::from(by == DecidedBy::Motion);
-        counts.probes += usize::from(by == DecidedBy::Probe);
+        counts.tight_ends += usize::from(matches!(by, DecidedBy::Probe | DecidedBy::Narrow));
         Ok(clash)
     }
 

@@ -2,8 +2,9 @@
 //! rule both the plan's timeline oracle and the what-if apply. Rules 1 and 2 and the
 //! bisection give the sampled motion check's own verdict; rule 3 is a sound clear in its own
 //! right (boxes apart prove the slack ≥ 0 everywhere, though the check could still call a
-//! move with a slack below step/2 unclear); rule 5 gives the check's verdict too. Only what
-//! none decides goes to the check.
+//! move with a slack below step/2 unclear); rule 5 gives the check's verdict too (it only
+//! ever concludes conflict, and only where the check would). Only what none decides goes to
+//! the check.
 //!
 //! The rules, in order ([`move_vs_standing`]):
 //! 1. an end of the move already breaks a margin: **conflict** (the ends are on the move);
@@ -12,8 +13,9 @@
 //! 3. the move's swept boxes ([`SweptMove::fine`]) are apart from the standing boxes:
 //!    **clear**;
 //! 4. the bisection below decides, when it can;
-//! 5. when it stopped at a tight end, the probe below looks near it for a configuration that
-//!    breaks the margin: **conflict** if it finds one;
+//! 5. when it stopped at a tight end, [`super::tight`] looks there for a configuration that
+//!    breaks the margin, or for an interval the check must sample twice in a row below
+//!    step/2: **conflict** if it finds either;
 //! 6. else [`ClearanceModel::motion_vs_boom`]: a conflict unless it certifies the move clear.
 //!
 //! **The bisection** (rule 4) splits [0, 1] at dyadic t (solids cached on the move, shared by
@@ -44,23 +46,19 @@
 //! there above that), so the bisection could only end undecided or on a configuration that
 //! breaks the margin, and the motion check reports a conflict then too.
 //!
-//! **The probe** (rule 5). Most such tight pairs are conflicts of the motion check, and about
-//! half of them pass through a configuration below the margin near the tight end. A short
-//! pattern search over dyadic t around it (strides halving from the tight piece's length,
-//! [`PROBE_EVALUATIONS`] distances of the tight solid pair at most, solids cached on the
-//! move) looks for one with a slack below −1e-6 mm; the motion check's lower bound is a
-//! guarantee, so it would report that move unclear too, and the probe gives its verdict at
-//! a fraction of its samples (about 80 on the what-if's tight pairs). When the probe finds
-//! none, the motion check decides.
+//! Rule 5 ([`super::tight`]) gives the motion check's conflict at a dozen distances or so
+//! for about nine in ten of such tight pairs on the what-if; only what it leaves open goes
+//! to the check.
 
 use super::ClearanceError;
 use super::boom_solids::PosedBoom;
 use super::model::ClearanceModel;
 use super::sweep::BoomBoxes;
 use super::swept::{MAX_LEVEL, SweptMove, deviation_mm, t_piece};
+use super::tight::{Tight, at_tight_end};
 
 /// Slack or gap tolerance of the certificates, mm.
-const TOL_MM: f64 = 1e-6;
+pub(super) const TOL_MM: f64 = 1e-6;
 
 /// Which rule decided a move against a standing configuration.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -75,6 +73,9 @@ pub enum DecidedBy {
     Bisection,
     /// A configuration near the bisection's tight end breaks the margin (rule 5).
     Probe,
+    /// The slack stays below step/2 over an interval the motion check must sample twice in
+    /// a row (rule 5).
+    Narrow,
     /// The sampled motion check (rule 6).
     Motion,
 }
@@ -110,10 +111,12 @@ pub fn move_vs_standing(
             Bisected::Undecided => {}
         }
     }
-    if let Some((k, bit, level)) = tight
-        && probe(model, mv, other, k, bit, level)?
-    {
-        return Ok((true, DecidedBy::Probe));
+    if let Some((k, bit, level)) = tight {
+        match at_tight_end(model, step_mm, mv, other, k, bit, level)? {
+            Tight::Breach => return Ok((true, DecidedBy::Probe)),
+            Tight::Narrow => return Ok((true, DecidedBy::Narrow)),
+            Tight::Open => {}
+        }
     }
     let clear = model.motion_vs_boom_is_clear(mv.side, &mv.from, &mv.to, other, step_mm)?;
     Ok((!clear, DecidedBy::Motion))
@@ -121,7 +124,7 @@ pub fn move_vs_standing(
 
 /// The most any core vertex of solid `solid` moved from `a` to `b` (one boom at two
 /// configurations), mm.
-fn vertex_shift_mm(a: &PosedBoom, b: &PosedBoom, solid: usize) -> f64 {
+pub(super) fn vertex_shift_mm(a: &PosedBoom, b: &PosedBoom, solid: usize) -> f64 {
     let (va, n) = a.solids()[solid].core_vertices();
     let (vb, _) = b.solids()[solid].core_vertices();
     (0..n).map(|k| (vb[k] - va[k]).length()).fold(0.0, f64::max)
@@ -129,7 +132,7 @@ fn vertex_shift_mm(a: &PosedBoom, b: &PosedBoom, solid: usize) -> f64 {
 
 /// The margin of solid pair `bit` (moving solid bit / 4 against standing solid bit % 4;
 /// solid 0 is the arm), mm.
-fn pair_margin_mm(model: &ClearanceModel, bit: usize) -> f64 {
+pub(super) fn pair_margin_mm(model: &ClearanceModel, bit: usize) -> f64 {
     let m = model.margins();
     if bit == 0 {
         m.arm_to_arm_mm
@@ -249,56 +252,6 @@ fn bisect(
         stack.push((level + 1, 2 * i, active, [piece_slots[0], mid]));
     }
     Ok(Bisected::Decided(false))
-}
-
-/// Evaluations of [`probe`] at most.
-const PROBE_EVALUATIONS: usize = 6;
-
-/// Looks near the dyadic key `k0`, where solid pair `bit` came within step/2 of its margin
-/// (on a bisection piece of level `level`), for a configuration of the move whose slack for
-/// that pair is below −1e-6 mm: a pattern search over dyadic keys with halving strides.
-/// `true` when it finds one: the motion check's lower bound is a guarantee, so it would call
-/// the move unclear too.
-fn probe(
-    model: &ClearanceModel,
-    t: &mut SweptMove,
-    other: &PosedBoom,
-    k0: u64,
-    bit: usize,
-    level: u32,
-) -> Result<bool, ClearanceError> {
-    let (si, sj) = (bit / 4, bit % 4);
-    let margin = pair_margin_mm(model, bit);
-    let o = &other.solids()[sj];
-    let full = 1u64 << MAX_LEVEL;
-    let slack = |t: &mut SweptMove, k: u64| -> Result<f64, ClearanceError> {
-        t.pose_at_key(model, k)?;
-        Ok(t.posed(k).map_or(f64::INFINITY, |(p, _)| {
-            p.solids()[si].signed_distance(o) - margin
-        }))
-    };
-    let (mut c, mut fc) = (k0, slack(t, k0)?);
-    let mut h = 1u64 << (MAX_LEVEL - level.min(MAX_LEVEL));
-    let mut evaluations = 0;
-    while h >= 1 && evaluations < PROBE_EVALUATIONS {
-        let mut best = (c, fc);
-        for k in [c.saturating_sub(h), (c + h).min(full)] {
-            if k == c {
-                continue;
-            }
-            evaluations += 1;
-            let f = slack(t, k)?;
-            if f < -TOL_MM {
-                return Ok(true);
-            }
-            if f < best.1 {
-                best = (k, f);
-            }
-        }
-        (c, fc) = best;
-        h /= 2;
-    }
-    Ok(false)
 }
 
 /// What the bisection measured at one end of its pieces, per solid pair (bit 4 i + j for

@@ -22,6 +22,7 @@ mod segment;
 mod solid;
 pub mod sweep;
 pub mod swept;
+mod tight;
 
 pub use boom_solids::PosedBoom;
 pub use certify::{DecidedBy, move_vs_standing};
