@@ -179,11 +179,19 @@ impl SweptMove {
         while g < GRID_LEVELS && deviation_mm(self.travel_mm, self.accel_mm, t_piece(g)) > GRID_MM {
             g += 1;
         }
+        self.reserve_level(g);
         for i in 1..1u64 << g {
             self.pose_at_key(model, i << (MAX_LEVEL - g))?;
         }
         self.grid = Some(g);
         Ok(g)
+    }
+
+    /// Room in `posed` for every inner key of level `g` (up to level [`GRID_LEVELS`]), so
+    /// that posing them does not move the solids already posed.
+    fn reserve_level(&mut self, g: u32) {
+        let keys = (1usize << g.min(GRID_LEVELS)) - 1;
+        self.posed.reserve(keys.saturating_sub(self.posed.len()));
     }
 
     /// Whether the swept boxes of [`Self::fine`] are computed yet.
@@ -214,6 +222,7 @@ impl SweptMove {
                 g += 1;
             }
             let grow = deviation(g);
+            self.reserve_level(g);
             let mut out = self.end_boxes[0].union(&self.end_boxes[1]);
             for i in 1..1u64 << g {
                 let k = i << (MAX_LEVEL - g);
