@@ -6,9 +6,9 @@
 //! Which pairs conflict is [`oracle`]'s: stays against stays exactly (the clearance stage),
 //! parks against stays and parks exactly; a move against a stay or a park by
 //! [`crate::plan::clearance::certify`] (an end that already clashes, the ends' slacks against
-//! the move's travel bound, the swept boxes, the bisection's certificates, and certified
-//! sampling only where they cannot decide); moves against moves conservatively by swept
-//! boxes.
+//! the move's travel bound, the swept boxes, the bisection's certificates and those at its
+//! tight end, and certified sampling only where they cannot decide); moves against moves
+//! conservatively by swept boxes.
 //!
 //! **Orders.** The sequencing stage's orders keep only drilling apart. The safe-timeline
 //! search ([`crate::plan::sequence::safe_search`]) improves them with the safe makespan as
