@@ -166,6 +166,14 @@ fn bisect(
     let least_mm = step_mm / 4.0;
     let margin = |i: usize, j: usize| pair_margin_mm(model, 4 * i + j);
     let full = 1u64 << MAX_LEVEL;
+    // The standing boom in one box, and the largest margin: a moving solid whose piece box is
+    // that far from it clears its four pairs at once (each box gap is at least the union's).
+    let standing = other_boxes.boxes[1..]
+        .iter()
+        .fold(other_boxes.boxes[0], |u, b| u.union(b));
+    let most_margin = (0..16)
+        .map(|bit| pair_margin_mm(model, bit))
+        .fold(0.0, f64::max);
     // Capsule lower bounds and measured distances at each end a piece has, by solid pair
     // (NaN until needed). Every end is a grid point or the midpoint of one split, so the
     // pieces carry their ends' slots.
@@ -194,14 +202,20 @@ fn bisect(
             return Ok(Bisected::Undecided);
         };
         let mut shift = [f64::NAN; 4];
+        // The piece's boxes: the ends' union grown by the deviation.
+        let piece: [_; 4] =
+            std::array::from_fn(|si| ba.boxes[si].union(&bb.boxes[si]).inflated(dev));
+        for (si, p) in piece.iter().enumerate() {
+            if active & (0xf << (4 * si)) != 0 && p.gap_mm(&standing) >= need + most_margin {
+                active &= !(0xf << (4 * si));
+            }
+        }
         for bit in 0..16 {
             if active & (1 << bit) == 0 {
                 continue;
             }
             let (si, sj) = (bit / 4, bit % 4);
-            // The piece's boxes: the ends' union grown by the deviation.
-            let piece = ba.boxes[si].union(&bb.boxes[si]).inflated(dev);
-            if piece.gap_mm(&other_boxes.boxes[sj]) >= need + margin(si, sj) {
+            if piece[si].gap_mm(&other_boxes.boxes[sj]) >= need + margin(si, sj) {
                 active &= !(1 << bit);
                 continue;
             }
