@@ -23,8 +23,8 @@
 //! piece is cleared on its parts), from the move's coarse grid ([`SweptMove::grid`]):
 //! - *a configuration breaks the margin*: `motion_vs_boom` measures both ends, and its lower
 //!   bound on the slack over the move is a guarantee, so a configuration on the move with a
-//!   measured slack below −1e-6 mm makes it report the move unclear: **conflict**;
-//! - *far all along*: if the slack is at least step/2 + 1e-6 mm everywhere on the move,
+//!   measured slack below −1e-3 mm makes it report the move unclear: **conflict**;
+//! - *far all along*: if the slack is at least step/2 + 1e-3 mm everywhere on the move,
 //!   `motion_vs_boom` reports it clear: its first sample is not below 0, and from a sample
 //!   with slack s its next one is max(step, s)/M further, so its bound between them,
 //!   (s + s' − M Δt)/2, is at least s'/2 when s ≥ step and (s + s' − step)/2 ≥ 0 otherwise.
@@ -35,13 +35,13 @@
 //!   D + deviation ([`super::swept`]) of either end. A pair is cleared on the piece when its
 //!   signed distance at one end (from the bounding capsules, when that is already enough,
 //!   else measured) less D and the deviation, or the gap of the piece's grown boxes to the
-//!   standing boxes, is at least its margin + step/2 + 1e-6 mm; **clear** once every pair is
+//!   standing boxes, is at least its margin + step/2 + 1e-3 mm; **clear** once every pair is
 //!   cleared on every piece.
 //!
 //! What neither decides (a move that passes within about step/2 of the margin, where pieces
 //! become too short to split) goes to the motion check. So does a pair as soon as one of its
-//! measured slacks at a piece's end is below step/2 + 1e-6 mm (and not below −1e-6 mm): no
-//! piece with that end can be cleared for that pair (boxes apart by step/2 + 1e-6 mm more
+//! measured slacks at a piece's end is below step/2 + 1e-3 mm (and not below −1e-3 mm): no
+//! piece with that end can be cleared for that pair (boxes apart by step/2 + 1e-3 mm more
 //! than the margin, or a clearing end within D + deviation of it, would both put the slack
 //! there above that), so the bisection could only end undecided or on a configuration that
 //! breaks the margin, and the motion check reports a conflict then too.
@@ -57,8 +57,10 @@ use super::sweep::BoomBoxes;
 use super::swept::{MAX_LEVEL, SweptMove, deviation_mm, t_piece};
 use super::tight::{Tight, at_tight_end};
 
-/// Slack or gap tolerance of the certificates, mm.
-pub(super) const TOL_MM: f64 = 1e-6;
+/// Slack or gap tolerance of the certificates, mm: each certificate holds for true
+/// distances, while the motion check compares computed ones, and parry's GJK stops within a
+/// relative 4.7e-8 (about 1.5e-5 mm at a 300 mm margin); 1e-3 mm covers that with room.
+pub(super) const TOL_MM: f64 = 1e-3;
 
 /// Which rule decided a move against a standing configuration.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -152,7 +154,7 @@ enum Bisected {
     Undecided,
 }
 
-/// Rule 4 (module docs): bisects [0, 1] at dyadic t until a measured slack below −1e-6 mm at
+/// Rule 4 (module docs): bisects [0, 1] at dyadic t until a measured slack below −1e-3 mm at
 /// a piece's end (a conflict), every pair cleared on every piece (clear), a measured slack
 /// within step/2 of the margin, or a piece too short to split.
 fn bisect(

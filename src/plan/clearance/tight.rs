@@ -1,5 +1,5 @@
 //! Rule 5 of [`super::certify`]: a pair the bisection handed on at a *tight* end (a measured
-//! slack in [−1e-6, step/2 + 1e-6) mm for one solid pair) is, nearly always, a conflict of
+//! slack in [−1e-3, step/2 + 1e-3) mm for one solid pair) is, nearly always, a conflict of
 //! the sampled motion check ([`super::model::ClearanceModel::motion_vs_boom`]). Two cheap
 //! arguments give that verdict without its ~80 samples; when neither applies, the check
 //! runs. Both only ever conclude *conflict*, and only where the check would.
@@ -7,7 +7,7 @@
 //! **Breach** ([`probe`]). A pattern search over dyadic t around the tight end (strides
 //! halving from the tight piece's length, at most [`PROBE_EVALUATIONS`] distances of the
 //! tight solid pair, solids cached on the move) looks for a configuration with a slack
-//! below −1e-6 mm. The check's lower bound on the slack is a guarantee, so it would report
+//! below −1e-3 mm. The check's lower bound on the slack is a guarantee, so it would report
 //! that move unclear.
 //!
 //! **Narrow** ([`narrow`]). Let I = [t₁, t₂] ⊆ [0, 1] with t₂ − t₁ ≥ 2·step/M, on which the
@@ -28,7 +28,7 @@
 //! leaves the chord by at most that). So the pair's signed distance on the piece is at most
 //! max(d_a, −r) + D + deviation (r both radii: the cores' distance is max(d_a + r, 0)), and
 //! the same from t_b. I is certified when that, less the margin, is below
-//! step/2 − 1e-6 mm on every piece.
+//! step/2 − 1e-3 mm on every piece.
 
 use super::ClearanceError;
 use super::boom_solids::PosedBoom;
@@ -88,7 +88,7 @@ fn pair_distance(
 }
 
 /// The breach search (module docs): `None` when it finds a configuration whose slack for
-/// pair `bit` is below −1e-6 mm, else the key of the least slack it measured.
+/// pair `bit` is below −1e-3 mm, else the key of the least slack it measured.
 fn probe(
     model: &ClearanceModel,
     t: &mut SweptMove,
@@ -155,10 +155,17 @@ fn narrow(
     let radii =
         other.solids()[sj].radius_mm + t.posed(0).map_or(0.0, |(p, _)| p.solids()[si].radius_mm);
     let below = step_mm / 2.0 - TOL_MM + pair_margin_mm(model, bit);
-    let mut prev = (lo, pair_distance(model, t, other, lo, bit)?.max(-radii));
+    // A distance that is not a number certifies nothing (max would turn it into −radii).
+    let clamped = |d: f64| (!d.is_nan()).then_some(d.max(-radii));
+    let Some(first) = clamped(pair_distance(model, t, other, lo, bit)?) else {
+        return Ok(false);
+    };
+    let mut prev = (lo, first);
     for i in 1..=pieces {
         let k = lo + i * dk;
-        let d = pair_distance(model, t, other, k, bit)?.max(-radii);
+        let Some(d) = clamped(pair_distance(model, t, other, k, bit)?) else {
+            return Ok(false);
+        };
         let (Some((pa, _)), Some((pb, _))) = (t.posed(prev.0), t.posed(k)) else {
             return Ok(false);
         };
