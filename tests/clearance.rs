@@ -328,7 +328,9 @@ fn move_vs_standing_gives_the_motion_checks_verdict() {
     // the swept boxes' (a sound clear of its own) gives the sampled motion check's verdict.
     // Every other move has both boom margins raised so that its worst sample's slack lands
     // in [0, 12) mm, where the check's verdict turns on its samples (step/2 = 10 mm), half of
-    // those in [6, 11) mm, where an interval below step/2 is short.
+    // those in [6, 11) mm, where an interval below step/2 is short. The last 1500 move the
+    // feed alone, raised to [8.5, 11) mm: a solid sliding past another changes its distance
+    // at nearly the travel bound M, so the intervals below step/2 are as short as they get.
     use jumbo::plan::clearance::{BoomBoxes, DecidedBy, SweptMove, move_vs_standing};
     let s = paper_scene();
     let paper = model(&s, &ClearanceGeometry::paper());
@@ -341,7 +343,9 @@ fn move_vs_standing_gives_the_motion_checks_verdict() {
         (state >> 11) as f64 / (1u64 << 53) as f64
     };
     let mut by = std::collections::BTreeMap::new();
-    for case in 0..3000 {
+    let mut feed_by = std::collections::BTreeMap::new();
+    let feed = s.rig.left.joints.iter().position(|j| !j.kind.is_revolute());
+    for case in 0..4500 {
         let mut q = |side: Side| -> JointVector {
             let boom = s.rig.boom(side);
             std::array::from_fn(|i| {
@@ -350,13 +354,18 @@ fn move_vs_standing_gives_the_motion_checks_verdict() {
             })
         };
         let (a, far, other) = (q(Side::Left), q(Side::Left), q(Side::Right));
+        let feed_only = case >= 3000;
         // Every third move is short, as between neighbouring holes.
-        let b: JointVector = if case % 3 == 0 {
+        let b: JointVector = if let (true, Some(f)) = (feed_only, feed) {
+            let mut b = a;
+            b[f] = far[f];
+            b
+        } else if case % 3 == 0 {
             std::array::from_fn(|i| a[i] + 0.05 * (far[i] - a[i]))
         } else {
             far
         };
-        let m = if case % 2 == 0 {
+        let m = if case % 2 == 0 && !feed_only {
             paper.clone()
         } else {
             let po = paper.pose(Side::Right, &other).unwrap();
@@ -371,7 +380,9 @@ fn move_vs_standing_gives_the_motion_checks_verdict() {
             }
             let mut g = ClearanceGeometry::paper();
             let raise = worst
-                - if case % 4 == 1 {
+                - if feed_only {
+                    8.5 + 2.5 * unit()
+                } else if case % 4 == 1 {
                     12.0 * unit()
                 } else {
                     6.0 + 5.0 * unit()
@@ -390,6 +401,9 @@ fn move_vs_standing_gives_the_motion_checks_verdict() {
         let (clash, how) =
             move_vs_standing(&m, step, true, &mut mv, ends, &po, &BoomBoxes::of(&po)).unwrap();
         *by.entry((how, clash)).or_insert(0) += 1;
+        if feed_only {
+            *feed_by.entry((how, clash)).or_insert(0) += 1;
+        }
         if !matches!(how, DecidedBy::Boxes | DecidedBy::End) {
             let clear = m
                 .motion_vs_boom_is_clear(Side::Left, &a, &b, &po, step)
@@ -407,5 +421,16 @@ fn move_vs_standing_gives_the_motion_checks_verdict() {
         (DecidedBy::Motion, false),
     ] {
         assert!(by.get(&key).is_some_and(|&n| n >= 5), "{key:?}: {by:?}");
+    }
+    // And the feed-only moves reached the interval certificate and both motion verdicts.
+    for key in [
+        (DecidedBy::Narrow, true),
+        (DecidedBy::Motion, true),
+        (DecidedBy::Motion, false),
+    ] {
+        assert!(
+            feed_by.get(&key).is_some_and(|&n| n >= 5),
+            "{key:?}: {feed_by:?}"
+        );
     }
 }
