@@ -32,7 +32,7 @@
 use super::nominal::NominalPlan;
 use super::replan::Assigned;
 use super::retime::Retimed;
-use crate::plan::clearance::{ClearanceModel, PosedBoom};
+use crate::plan::clearance::{ClearanceModel, PosedBoom, capsule_bounds_mm};
 use crate::plan::sequence::Conflict;
 use crate::plan::sequence::events::span;
 use crate::rig::Side;
@@ -92,13 +92,14 @@ pub fn scenario_conflicts(
                 slack_mm[a][b] = bound;
                 continue;
             }
-            let capsules = capsule_slack_mm(model, &la.posed, &rb.posed);
+            let bounds = capsule_bounds_mm(&la.posed, &rb.posed);
+            let capsules = capsule_slack_mm(model, &bounds);
             if capsules >= 0.0 {
                 slack_mm[a][b] = capsules;
                 continue;
             }
             queries += 1;
-            let c = model.boom_to_boom(&la.posed, &rb.posed);
+            let c = model.boom_to_boom_bounded(&la.posed, &rb.posed, &bounds);
             slack_mm[a][b] = c.slack_mm();
             measured[a][b] = true;
             if !c.is_clear() {
@@ -114,18 +115,14 @@ pub fn scenario_conflicts(
     }
 }
 
-/// A lower bound on the slack from the bounding capsules: the least over solid pairs of the
-/// capsules' distance less the larger boom-to-boom margin, mm (≥ 0: the pair is clear).
-fn capsule_slack_mm(model: &ClearanceModel, a: &PosedBoom, b: &PosedBoom) -> f64 {
+/// A lower bound on the slack from the bounding capsules' bounds (`capsule_bounds_mm`): the
+/// least over solid pairs less the larger boom-to-boom margin, mm (≥ 0: the pair is clear).
+fn capsule_slack_mm(model: &ClearanceModel, capsules_mm: &[f64; 16]) -> f64 {
     let m = model.margins();
     let margin = m.boom_to_boom_mm.max(m.arm_to_arm_mm);
-    let mut least = f64::INFINITY;
-    for sa in a.solids() {
-        for sb in b.solids() {
-            least = least.min(sa.distance_lower_bound(sb) - margin);
-        }
-    }
-    least
+    capsules_mm
+        .iter()
+        .fold(f64::INFINITY, |least, &c| least.min(c - margin))
 }
 
 /// Stays of the two booms that the safe times let overlap (beyond 1e-9 s) and whose

@@ -124,6 +124,16 @@ impl ClearanceModel {
 
     /// The closest pair between two booms' solids, against the boom-to-boom margin.
     pub fn boom_to_boom(&self, a: &PosedBoom, b: &PosedBoom) -> Clearance {
+        self.boom_to_boom_bounded(a, b, &capsule_bounds_mm(a, b))
+    }
+
+    /// [`Self::boom_to_boom`] given [`capsule_bounds_mm`] of the same two booms.
+    pub fn boom_to_boom_bounded(
+        &self,
+        a: &PosedBoom,
+        b: &PosedBoom,
+        capsules_mm: &[f64; 16],
+    ) -> Clearance {
         let (sa, sb) = (a.solids(), b.solids());
         let m = &self.geometry.margins;
         let is_arm = |n: &SolidName| {
@@ -146,7 +156,7 @@ impl ClearanceModel {
         let mut pairs = [(0.0, 0, 0); 16];
         for (k, pair) in pairs.iter_mut().enumerate() {
             let (i, j) = (k / 4, k % 4);
-            *pair = (sa[i].distance_lower_bound(&sb[j]) - margin(i, j), i, j);
+            *pair = (capsules_mm[k] - margin(i, j), i, j);
         }
         pairs.sort_unstable_by(|x, y| x.0.total_cmp(&y.0));
         let mut best = (f64::INFINITY, 0.0, 0, 0);
@@ -236,4 +246,12 @@ impl ClearanceModel {
         }
         worst
     }
+}
+
+/// The bounding capsules' lower bounds on the signed distance of every solid pair of two
+/// booms (`Solid::distance_lower_bound`), index 4 i + j for solid i of `a` against solid j
+/// of `b`, mm.
+pub fn capsule_bounds_mm(a: &PosedBoom, b: &PosedBoom) -> [f64; 16] {
+    let (sa, sb) = (a.solids(), b.solids());
+    std::array::from_fn(|k| sa[k / 4].distance_lower_bound(&sb[k % 4]))
 }
