@@ -118,8 +118,7 @@ pub fn scenario_conflicts(
 /// A lower bound on the slack from the bounding capsules' bounds (`capsule_bounds_mm`): the
 /// least over solid pairs less the larger boom-to-boom margin, mm (≥ 0: the pair is clear).
 fn capsule_slack_mm(model: &ClearanceModel, capsules_mm: &[f64; 16]) -> f64 {
-    let m = model.margins();
-    let margin = m.boom_to_boom_mm.max(m.arm_to_arm_mm);
+    let margin = model.margins().largest_boom_to_boom_mm();
     capsules_mm
         .iter()
         .fold(f64::INFINITY, |least, &c| least.min(c - margin))

@@ -173,10 +173,7 @@ fn bisect(
     let standing = other_boxes.boxes[1..]
         .iter()
         .fold(other_boxes.boxes[0], |u, b| u.union(b));
-    let most_margin = model
-        .margins()
-        .arm_to_arm_mm
-        .max(model.margins().boom_to_boom_mm);
+    let most_margin = model.margins().largest_boom_to_boom_mm();
     // Capsule lower bounds and measured distances at each end a piece has, by solid pair
     // (NaN until needed). Every end is a grid point or the midpoint of one split, so the
     // pieces carry their ends' slots.

@@ -107,6 +107,14 @@ fn default_arm_to_arm_mm() -> f64 {
     50.0
 }
 
+impl Margins {
+    /// The larger of the two boom-to-boom margins (any solid pair, arm against arm), mm: a
+    /// gap at least this keeps every pair of the two booms apart.
+    pub fn largest_boom_to_boom_mm(&self) -> f64 {
+        self.boom_to_boom_mm.max(self.arm_to_arm_mm)
+    }
+}
+
 impl Default for Margins {
     fn default() -> Self {
         Margins {

@@ -37,7 +37,7 @@ use super::model::ClearanceModel;
 use super::swept::{MAX_LEVEL, SweptMove, deviation_mm};
 
 /// Distances [`probe`] measures at most.
-pub(super) const PROBE_EVALUATIONS: usize = 6;
+const PROBE_EVALUATIONS: usize = 6;
 
 /// Pieces [`narrow`] splits its interval into (at least one dyadic key each).
 const NARROW_PIECES: u64 = 8;
