@@ -29,14 +29,17 @@
 //!   with slack s its next one is max(step, s)/M further, so its bound between them,
 //!   (s + s' − M Δt)/2, is at least s'/2 when s ≥ step and (s + s' − step)/2 ≥ 0 otherwise.
 //!   On a piece, let D be the most any core vertex of the moving solid moved between the
-//!   piece's ends (measured). The solid is the hull of its vertices swept by a ball, so at
-//!   t_b it lies within D of itself at t_a (same barycentric weights, same ball offset), so
-//!   the hull of the two lies within D of either, and the solid over the piece within
-//!   D + deviation ([`super::swept`]) of either end. A pair is cleared on the piece when its
-//!   signed distance at one end (from the bounding capsules, when that is already enough,
-//!   else measured) less D and the deviation, or the gap of the piece's grown boxes to the
-//!   standing boxes, is at least its margin + step/2 + 1e-3 mm; **clear** once every pair is
-//!   cleared on every piece.
+//!   piece's ends (measured). The solid is the hull of its vertices swept by a ball: a point
+//!   of it is fixed barycentric weights on the vertices plus a fixed ball offset, so the
+//!   same point at t_a and at t_b is at most D apart, and over the piece it stays within
+//!   the deviation ([`super::swept`]) of the chord between the two. The distance to the
+//!   (convex) standing solid is 1-Lipschitz, so at chord parameter λ it is at least
+//!   max(d_a − λD, d_b − (1 − λ)D), whose least over λ is max((d_a + d_b − D)/2,
+//!   max(d_a, d_b) − D), for any lower bounds d_a, d_b on the ends' distances. A pair is
+//!   cleared on the piece when that bound less the deviation (the ends' distances from the
+//!   bounding capsules, when that is already enough, else measured), or the gap of the
+//!   piece's grown boxes to the standing boxes, is at least its margin + step/2 + 1e-3 mm;
+//!   **clear** once every pair is cleared on every piece.
 //!
 //! What neither decides (a move that passes within about step/2 of the margin, where pieces
 //! become too short to split) goes to the motion check. So does a pair as soon as one of its
@@ -222,21 +225,26 @@ fn bisect(
             if shift[si].is_nan() {
                 shift[si] = vertex_shift_mm(pa, pb, si);
             }
-            let req = need + margin(si, sj) + shift[si] + dev;
+            let clears = PieceClearing {
+                target_mm: need + margin(si, sj),
+                shift_mm: shift[si],
+                deviation_mm: dev,
+            };
             let o = &other.solids()[sj];
             let ends = [(piece_slots[0], pa), (piece_slots[1], pb)];
-            let cleared = ends.iter().any(|&(e, p)| {
+            // Lower bounds on the distance at each end: the capsules' first.
+            let mut low = ends.map(|(e, p)| {
                 let c = &mut slots[e].capsule[bit];
                 if c.is_nan() {
                     *c = p.solids()[si].distance_lower_bound(o);
                 }
-                *c >= req
+                *c
             });
-            if cleared {
+            if clears.by(low) {
                 active &= !(1 << bit);
                 continue;
             }
-            for (e, p) in ends {
+            for (n, (e, p)) in ends.into_iter().enumerate() {
                 let d = &mut slots[e].exact[bit];
                 if d.is_nan() {
                     *d = p.solids()[si].signed_distance(o);
@@ -248,7 +256,8 @@ fn bisect(
                     // No piece with this end can clear this pair (module docs): undecided.
                     return Ok(Bisected::Tight(slots[e].key, bit, level));
                 }
-                if *d >= req {
+                low[n] = low[n].max(*d);
+                if clears.by(low) {
                     active &= !(1 << bit);
                     break;
                 }
@@ -266,6 +275,30 @@ fn bisect(
         stack.push((level + 1, 2 * i, active, [piece_slots[0], mid]));
     }
     Ok(Bisected::Decided(false))
+}
+
+/// When a solid pair is cleared on a piece (module docs): the least slack over the piece,
+/// bounded from lower bounds on the distances at its two ends, is at least the target.
+struct PieceClearing {
+    /// The pair's margin + step/2 + the tolerance, mm.
+    target_mm: f64,
+    /// D, the most any core vertex of the moving solid moved between the ends, mm.
+    shift_mm: f64,
+    /// The piece's deviation from the chord between its ends, mm.
+    deviation_mm: f64,
+}
+
+impl PieceClearing {
+    /// Whether distances of at least `low_mm` at the two ends clear the piece: every point
+    /// of the solid over it is within the deviation of the chord between corresponding
+    /// points at the ends, which are at most D apart, so its distance is at least
+    /// max(d_a − λD, d_b − (1 − λ)D) − deviation at chord parameter λ: at least
+    /// max((d_a + d_b − D)/2, max(d_a, d_b) − D) − deviation.
+    fn by(&self, low_mm: [f64; 2]) -> bool {
+        let [a, b] = low_mm;
+        let least = ((a + b - self.shift_mm) / 2.0).max(a.max(b) - self.shift_mm);
+        least - self.deviation_mm >= self.target_mm
+    }
 }
 
 /// What the bisection measured at one end of its pieces, per solid pair (bit 4 i + j for
@@ -286,5 +319,34 @@ impl EndSlot {
             capsule: [f64::NAN; 16],
             exact: [f64::NAN; 16],
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::PieceClearing;
+
+    /// A point moving at constant speed from (0, 10) to (4, 10) past the standing half-plane
+    /// y ≤ 0 keeps distance 10 (D = 4): the two-end bound gives 10 − 2 = 8, one end 10 − 4 = 6.
+    #[test]
+    fn two_ends_clear_where_one_cannot() {
+        let at = |target_mm| PieceClearing {
+            target_mm,
+            shift_mm: 4.0,
+            deviation_mm: 0.0,
+        };
+        assert!(at(8.0).by([10.0, 10.0]));
+        assert!(!at(8.001).by([10.0, 10.0]));
+        // Ends far apart in distance: the nearer end no longer matters.
+        assert!(at(16.0).by([20.0, 1.0]));
+        assert!(!at(16.001).by([20.0, 1.0]));
+        // The deviation comes off, and a NaN end (unmeasured) only weakens the bound.
+        let grown = PieceClearing {
+            deviation_mm: 1.0,
+            ..at(7.0)
+        };
+        assert!(grown.by([10.0, 10.0]));
+        assert!(!grown.by([10.0, f64::NAN]));
+        assert!(grown.by([12.0, f64::NAN]));
     }
 }
