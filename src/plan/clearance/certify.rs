@@ -45,9 +45,9 @@
 //! become too short to split) goes to the motion check. So does a pair as soon as one of its
 //! measured slacks at a piece's end is below step/2 + 1e-3 mm (and not below −1e-3 mm): no
 //! piece with that end can be cleared for that pair (boxes apart by step/2 + 1e-3 mm more
-//! than the margin, or a clearing end within D + deviation of it, would both put the slack
-//! there above that), so the bisection could only end undecided or on a configuration that
-//! breaks the margin, and the motion check reports a conflict then too.
+//! than the margin, or the chord bound, would each put the slack everywhere on the piece,
+//! that end included, above that), so the bisection could only end undecided or on a
+//! configuration that breaks the margin, and the motion check reports a conflict then too.
 //!
 //! Rule 5 ([`super::tight`]) gives the motion check's conflict at a dozen distances or so
 //! for about nine in ten of such tight pairs on the what-if; only what it leaves open goes
