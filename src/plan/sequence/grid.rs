@@ -167,7 +167,8 @@ impl LazyFinishable {
             n,
             memo: vec![0; n[0] * n[1]],
             enforce_parks,
-            stack: Vec::new(),
+            // A search goes one step at a time, so it is never deeper than a path.
+            stack: Vec::with_capacity(n[0] + n[1]),
         }
     }
 
