@@ -434,3 +434,79 @@ fn move_vs_standing_gives_the_motion_checks_verdict() {
         );
     }
 }
+
+#[test]
+fn move_clear_of_rock_gives_the_motion_checks_verdict() {
+    // Random moves of either boom between configurations clear of rock and carriage: the
+    // bisection only ever certifies what the sampled check calls clear. Every other move has the rock and
+    // carriage margins raised so that its worst sample's slack lands in [0, 12) mm, where
+    // the check's verdict turns on its samples (step/2 = 10 mm); every third is short, as
+    // between neighbouring holes.
+    use jumbo::plan::clearance::{DecidedBy, SweptMove, move_clear_of_rock};
+    let s = paper_scene();
+    let paper = model(&s, &ClearanceGeometry::paper());
+    let step = DEFAULT_MOTION_STEP_MM;
+    let mut state = 0x2545_f491_4f6c_dd1du64;
+    let mut unit = || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut by = std::collections::BTreeMap::new();
+    for case in 0..40000 {
+        let side = Side::BOTH[case % 2];
+        let mut q = || -> JointVector {
+            let boom = s.rig.boom(side);
+            // The middle of each range, where the booms mostly stand clear of the rock.
+            std::array::from_fn(|i| {
+                let j = &boom.joints[i];
+                j.min + (0.2 + 0.6 * unit()) * (j.max - j.min)
+            })
+        };
+        let (a, far) = (q(), q());
+        let b: JointVector = if case % 3 == 0 {
+            std::array::from_fn(|i| a[i] + 0.05 * (far[i] - a[i]))
+        } else {
+            far
+        };
+        let end_slack =
+            |q: &JointVector| paper.worst(&paper.pose(side, q).unwrap(), None).slack_mm();
+        if end_slack(&a) < 0.0 || end_slack(&b) < 0.0 {
+            continue;
+        }
+        let m = if (case / 2) % 2 == 0 {
+            paper.clone()
+        } else {
+            let worst = paper
+                .motion(side, &a, &b, None, step)
+                .unwrap()
+                .worst
+                .1
+                .slack_mm();
+            if !(0.0..400.0).contains(&worst) {
+                continue;
+            }
+            let mut g = ClearanceGeometry::paper();
+            let raise = worst - 12.0 * unit();
+            g.margins.boom_to_rock_mm += raise;
+            g.margins.boom_to_carriage_mm += raise;
+            model(&s, &g)
+        };
+        let (pa, pb) = (m.pose(side, &a).unwrap(), m.pose(side, &b).unwrap());
+        let mut mv = SweptMove::new(&m, side, (&a, &pa), (&b, &pb));
+        let (clear, how) = move_clear_of_rock(&m, step, &mut mv).unwrap();
+        let check = m.motion(side, &a, &b, None, step).unwrap().is_clear();
+        assert_eq!(clear, check, "{how:?}: {side} {a:?} → {b:?}");
+        *by.entry((how, clear)).or_insert(0) += 1;
+    }
+    // The bisection certified moves, and the check decided both ways.
+    for key in [
+        (DecidedBy::Bisection, true),
+        (DecidedBy::Motion, true),
+        (DecidedBy::Motion, false),
+    ] {
+        assert!(by.get(&key).copied().unwrap_or(0) >= 5, "{key:?}: {by:?}");
+    }
+    assert!(!by.contains_key(&(DecidedBy::Bisection, false)), "{by:?}");
+}

@@ -8,7 +8,8 @@
 //! checks a move by conservative sampling in joint space; [`sweep`] boxes solids at a
 //! configuration and over a move for conservative pruning; [`swept`] keeps a move with its
 //! bounds and what has been posed along it, and [`certify`] decides a move against a
-//! standing boom with certificates before the motion check. A clearance violation is an
+//! standing boom with certificates before the motion check, [`rock_motion`] a move against
+//! rock and carriage the same way. A clearance violation is an
 //! outcome ([`Clearance::is_clear`]), never an error; [`ClearanceError`] is for bad input.
 
 pub mod boom_solids;
@@ -18,6 +19,7 @@ pub mod model;
 pub mod motion;
 pub mod name;
 pub mod rock;
+pub mod rock_motion;
 mod segment;
 mod solid;
 pub mod sweep;
@@ -34,6 +36,7 @@ pub use model::{Clearance, ClearanceModel, capsule_bounds_mm};
 pub use motion::{DEFAULT_MOTION_STEP_MM, MotionBound, MotionClearance};
 pub use name::{BoomPart, RockSurface, SolidName};
 pub use rock::{ARCH_CHORDS, FacePlane};
+pub use rock_motion::move_clear_of_rock;
 pub use sweep::{Aabb, BoomBoxes};
 pub use swept::SweptMove;
 

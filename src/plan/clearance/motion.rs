@@ -22,6 +22,7 @@
 
 use super::ClearanceError;
 use super::boom_solids::PosedBoom;
+use super::certify::TOL_MM;
 use super::geometry::BoomSolidsGeometry;
 use super::model::{Clearance, ClearanceModel};
 use crate::rig::{Boom, JOINTS, JointKind, JointVector, Side};
@@ -144,6 +145,22 @@ impl ClearanceModel {
         Ok(m.is_clear())
     }
 
+    /// [`Self::motion`]'s verdict alone ([`MotionClearance::is_clear`]) against rock and
+    /// carriage (no other boom): the same samples, stopped as soon as the verdict is known,
+    /// and none between the ends when their slacks already decide it (`motion_by`).
+    pub fn motion_is_clear(
+        &self,
+        side: Side,
+        from: &JointVector,
+        to: &JointVector,
+        step_mm: f64,
+    ) -> Result<bool, ClearanceError> {
+        let m = self.motion_by(side, from, to, step_mm, true, |posed| {
+            self.worst(posed, None)
+        })?;
+        Ok(m.is_clear())
+    }
+
     /// M of the `side` boom's straight move `from` → `to` ([`MotionBound::travel_mm`]), mm.
     pub fn travel_mm(&self, side: Side, from: &JointVector, to: &JointVector) -> f64 {
         match side {
@@ -153,7 +170,16 @@ impl ClearanceModel {
     }
 
     /// The sampling loop of [`Self::motion`], with `query` giving the clearance of one posed
-    /// configuration; `verdict_only` stops it once the move cannot be certified clear.
+    /// configuration; `verdict_only` stops it once the move cannot be certified clear, or
+    /// before the first stride when the ends decide:
+    /// - the end at t = 1 breaks a margin: the loop would sample it last and fail;
+    /// - the ends' slacks add up to the travel bound and 2·1e-3 mm more: every sample is
+    ///   clear, and so is every bound between two samples. The slack f is M-Lipschitz, so
+    ///   f(t) ≥ max(s_0 − M t, s_1 − M (1 − t)) ≥ (s_0 + s_1 − M)/2, and between samples
+    ///   t_k < t_{k+1} the bound (f(t_k) + f(t_{k+1}) − M (t_{k+1} − t_k))/2 is at least
+    ///   (s_0 − M t_k + s_1 − M (1 − t_{k+1}) − M (t_{k+1} − t_k))/2 = (s_0 + s_1 − M)/2
+    ///   whatever the strides; the 1e-3 mm covers the computed slacks' error (GJK's relative
+    ///   4.7e-8) and the rounding of t.
     fn motion_by(
         &self,
         side: Side,
@@ -187,6 +213,17 @@ impl ClearanceModel {
         if prev.1.slack_mm() < 0.0 {
             out.clash = Some(prev);
             return Ok(out);
+        }
+        if verdict_only {
+            let ends_mm = prev.1.slack_mm() + end.slack_mm();
+            if end.slack_mm() < 0.0 {
+                out.clash = Some((1.0, end));
+                return Ok(out);
+            }
+            if ends_mm - travel >= 2.0 * TOL_MM {
+                out.slack_lower_bound_mm = 0.5 * (ends_mm - travel);
+                return Ok(out);
+            }
         }
         while prev.0 < 1.0 && travel > 0.0 {
             let (t0, c0) = prev;

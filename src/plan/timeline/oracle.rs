@@ -25,7 +25,9 @@
 
 use rayon::prelude::*;
 
-use super::super::clearance::{BoomBoxes, ClearanceModel, PosedBoom, SweptMove, move_vs_standing};
+use super::super::clearance::{
+    BoomBoxes, ClearanceModel, PosedBoom, SweptMove, move_clear_of_rock, move_vs_standing,
+};
 use super::super::pairs::Posed;
 use super::super::pipeline::PlanError;
 use super::super::sequence::events::{Activity, BoomChain};
@@ -241,7 +243,7 @@ impl<'a> ActivityClearance<'a> {
                 let (a, b) = (end(f)?, end(t)?);
                 let mut swept = SweptMove::new(model, side, a, b);
                 swept.fine(model, step)?;
-                let rock_clear = model.motion(side, a.0, b.0, None, step)?.is_clear();
+                let (rock_clear, _) = move_clear_of_rock(model, step, &mut swept)?;
                 Ok((swept, rock_clear))
             })
             .collect();
