@@ -405,10 +405,14 @@ fn move_vs_standing_gives_the_motion_checks_verdict() {
             *feed_by.entry((how, clash)).or_insert(0) += 1;
         }
         if !matches!(how, DecidedBy::Boxes | DecidedBy::End) {
+            // The whole check, and its verdict-only form (which stops early).
             let clear = m
-                .motion_vs_boom_is_clear(Side::Left, &a, &b, &po, step)
-                .unwrap();
+                .motion_vs_boom(Side::Left, &a, &b, &po, step)
+                .unwrap()
+                .is_clear();
             assert_eq!(clash, !clear, "{how:?}: {a:?} → {b:?} against {other:?}");
+            let verdict = m.motion_vs_boom_is_clear(Side::Left, &a, &b, &po, step);
+            assert_eq!(verdict.unwrap(), clear, "{a:?} → {b:?} against {other:?}");
         }
     }
     // Every rule that can fail had its say.
