@@ -56,6 +56,7 @@
 use super::ClearanceError;
 use super::boom_solids::PosedBoom;
 use super::model::ClearanceModel;
+use super::solid::Solid;
 use super::sweep::BoomBoxes;
 use super::swept::{MAX_LEVEL, SweptMove, deviation_mm, t_piece};
 use super::tight::{Tight, at_tight_end};
@@ -130,8 +131,14 @@ pub fn move_vs_standing(
 /// The most any core vertex of solid `solid` moved from `a` to `b` (one boom at two
 /// configurations), mm.
 pub(super) fn vertex_shift_mm(a: &PosedBoom, b: &PosedBoom, solid: usize) -> f64 {
-    let (va, n) = a.solids()[solid].core_vertices();
-    let (vb, _) = b.solids()[solid].core_vertices();
+    solid_shift_mm(&a.solids()[solid], &b.solids()[solid])
+}
+
+/// The most any core vertex moved from solid `a` to solid `b` (one solid at two
+/// configurations), mm.
+pub(super) fn solid_shift_mm(a: &Solid, b: &Solid) -> f64 {
+    let (va, n) = a.core_vertices();
+    let (vb, _) = b.core_vertices();
     (0..n).map(|k| (vb[k] - va[k]).length()).fold(0.0, f64::max)
 }
 

@@ -23,7 +23,7 @@
 
 use super::ClearanceError;
 use super::boom_solids::PosedBoom;
-use super::certify::{DecidedBy, TOL_MM};
+use super::certify::{DecidedBy, TOL_MM, solid_shift_mm};
 use super::model::ClearanceModel;
 use super::swept::{MAX_LEVEL, SweptMove, deviation_mm, t_of};
 
@@ -110,10 +110,6 @@ fn shift_mm(a: &PosedBoom, b: &PosedBoom) -> f64 {
     let rock = a.rock_solids().into_iter().zip(b.rock_solids());
     solids
         .chain(rock)
-        .map(|(sa, sb)| {
-            let (va, n) = sa.core_vertices();
-            let (vb, _) = sb.core_vertices();
-            (0..n).map(|k| (vb[k] - va[k]).length()).fold(0.0, f64::max)
-        })
+        .map(|(sa, sb)| solid_shift_mm(sa, sb))
         .fold(0.0, f64::max)
 }
