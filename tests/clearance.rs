@@ -514,3 +514,61 @@ fn move_clear_of_rock_gives_the_motion_checks_verdict() {
     }
     assert!(!by.contains_key(&(DecidedBy::Bisection, false)), "{by:?}");
 }
+
+#[test]
+fn verdict_only_checks_agree_with_the_whole_checks() {
+    // The verdict-only checks stop early (a breaking end, a decisive travel sum, a lower
+    // bound below 0): on random moves over the whole joint ranges, ends in rock included,
+    // they must give the whole checks' verdicts.
+    let s = paper_scene();
+    let m = model(&s, &ClearanceGeometry::paper());
+    let step = DEFAULT_MOTION_STEP_MM;
+    let mut state = 0x6a09_e667_f3bc_c908u64;
+    let mut unit = || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let (mut clear, mut breaking_end, mut travel) = (0, 0, 0);
+    for case in 0..3000 {
+        let side = Side::BOTH[case % 2];
+        let mut q = |side: Side| -> JointVector {
+            let boom = s.rig.boom(side);
+            std::array::from_fn(|i| {
+                let j = &boom.joints[i];
+                j.min + unit() * (j.max - j.min)
+            })
+        };
+        let (a, far, other) = (q(side), q(side), q(side.other()));
+        let b: JointVector = if case % 3 == 0 {
+            std::array::from_fn(|i| a[i] + 0.02 * (far[i] - a[i]))
+        } else {
+            far
+        };
+        let whole = m.motion(side, &a, &b, None, step).unwrap();
+        assert_eq!(
+            m.motion_is_clear(side, &a, &b, step).unwrap(),
+            whole.is_clear()
+        );
+        let end = |q: &JointVector| m.worst(&m.pose(side, q).unwrap(), None).slack_mm();
+        let (sa, sb) = (end(&a), end(&b));
+        clear += usize::from(whole.is_clear());
+        breaking_end += usize::from(sa >= 0.0 && sb < 0.0);
+        travel += usize::from(sa.min(sb) >= 0.0 && sa + sb - whole.travel_bound_mm >= 2e-3);
+        let po = m.pose(side.other(), &other).unwrap();
+        let vs = m
+            .motion_vs_boom(side, &a, &b, &po, step)
+            .unwrap()
+            .is_clear();
+        assert_eq!(
+            m.motion_vs_boom_is_clear(side, &a, &b, &po, step).unwrap(),
+            vs
+        );
+    }
+    // Both early exits and both verdicts were met.
+    assert!(
+        clear >= 20 && breaking_end >= 20 && travel >= 20,
+        "{clear} {breaking_end} {travel}"
+    );
+}

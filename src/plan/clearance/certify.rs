@@ -8,8 +8,9 @@
 //!
 //! The rules, in order ([`move_vs_standing`]):
 //! 1. an end of the move already breaks a margin: **conflict** (the ends are on the move);
-//! 2. the ends' slacks add up to at least the travel bound M: **clear** (the slack changes by
-//!    at most M over the move, so it stays ≥ (s_a + s_b − M) ÷ 2);
+//! 2. the ends' slacks add up to at least the travel bound M and 2·1e-3 mm more: **clear**
+//!    (the slack changes by at most M over the move, so it stays ≥ (s_a + s_b − M) ÷ 2, and
+//!    so do the check's bounds between its samples, `motion.rs`);
 //! 3. the move's swept boxes ([`SweptMove::fine`]) are apart from the standing boxes:
 //!    **clear**;
 //! 4. the bisection below decides, when it can;
@@ -103,7 +104,7 @@ pub fn move_vs_standing(
     if s0 < 0.0 || s1 < 0.0 {
         return Ok((true, DecidedBy::End));
     }
-    if s0 + s1 >= mv.travel_mm {
+    if s0 + s1 - mv.travel_mm >= 2.0 * TOL_MM {
         return Ok((false, DecidedBy::Travel));
     }
     if model.boxes_apart(mv.fine(model, step_mm)?, other_boxes) {
