@@ -29,6 +29,16 @@ struct Scene {
     right: JointVector,
 }
 
+/// A fixed pseudo-random sequence in [0, 1) (xorshift64 from `state`).
+fn xorshift(mut state: u64) -> impl FnMut() -> f64 {
+    move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
 fn paper_scene() -> Scene {
     let rig = paper_rig();
     let site = paper_site();
@@ -282,13 +292,7 @@ fn swept_boxes_hold_every_configuration_of_the_move() {
     let s = paper_scene();
     let m = model(&s, &ClearanceGeometry::paper());
     // A fixed pseudo-random sequence of joint vectors inside the ranges.
-    let mut state = 0x2545_f491_4f6c_dd1du64;
-    let mut unit = || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut unit = xorshift(0x2545_f491_4f6c_dd1du64);
     let mut checked = 0;
     for side in Side::BOTH {
         let boom = s.rig.boom(side);
@@ -335,13 +339,7 @@ fn move_vs_standing_gives_the_motion_checks_verdict() {
     let s = paper_scene();
     let paper = model(&s, &ClearanceGeometry::paper());
     let step = DEFAULT_MOTION_STEP_MM;
-    let mut state = 0x9e37_79b9_7f4a_7c15u64;
-    let mut unit = || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut unit = xorshift(0x9e37_79b9_7f4a_7c15u64);
     let mut by = std::collections::BTreeMap::new();
     let mut feed_by = std::collections::BTreeMap::new();
     let feed = s.rig.left.joints.iter().position(|j| !j.kind.is_revolute());
@@ -450,13 +448,7 @@ fn move_clear_of_rock_gives_the_motion_checks_verdict() {
     let s = paper_scene();
     let paper = model(&s, &ClearanceGeometry::paper());
     let step = DEFAULT_MOTION_STEP_MM;
-    let mut state = 0x2545_f491_4f6c_dd1du64;
-    let mut unit = || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut unit = xorshift(0x2545_f491_4f6c_dd1du64);
     let mut by = std::collections::BTreeMap::new();
     for case in 0..40000 {
         let side = Side::BOTH[case % 2];
@@ -523,13 +515,7 @@ fn verdict_only_checks_agree_with_the_whole_checks() {
     let s = paper_scene();
     let m = model(&s, &ClearanceGeometry::paper());
     let step = DEFAULT_MOTION_STEP_MM;
-    let mut state = 0x6a09_e667_f3bc_c908u64;
-    let mut unit = || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut unit = xorshift(0x6a09_e667_f3bc_c908u64);
     let (mut clear, mut breaking_end, mut travel) = (0, 0, 0);
     for case in 0..3000 {
         let side = Side::BOTH[case % 2];

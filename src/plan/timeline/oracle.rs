@@ -25,9 +25,7 @@
 
 use rayon::prelude::*;
 
-use super::super::clearance::{
-    BoomBoxes, ClearanceModel, PosedBoom, SweptMove, move_clear_of_rock, move_vs_standing,
-};
+use super::super::clearance::{self, BoomBoxes, ClearanceModel, PosedBoom, SweptMove};
 use super::super::pairs::Posed;
 use super::super::pipeline::PlanError;
 use super::super::sequence::events::{Activity, BoomChain};
@@ -243,7 +241,7 @@ impl<'a> ActivityClearance<'a> {
                 let (a, b) = (end(f)?, end(t)?);
                 let mut swept = SweptMove::new(model, side, a, b);
                 swept.fine(model, step)?;
-                let (rock_clear, _) = move_clear_of_rock(model, step, &mut swept)?;
+                let (rock_clear, _) = clearance::move_clear_of_rock(model, step, &mut swept)?;
                 Ok((swept, rock_clear))
             })
             .collect();
@@ -310,7 +308,7 @@ impl<'a> ActivityClearance<'a> {
                             ));
                         };
                         let ends = [slack(mv.from, s), slack(mv.to, s)];
-                        let (clash, _) = move_vs_standing(
+                        let (clash, _) = clearance::move_vs_standing(
                             model,
                             step,
                             true,
