@@ -440,10 +440,10 @@ fn move_vs_standing_gives_the_motion_checks_verdict() {
 #[test]
 fn move_clear_of_rock_gives_the_motion_checks_verdict() {
     // Random moves of either boom between configurations clear of rock and carriage: the
-    // bisection only ever certifies what the sampled check calls clear. Every other move has the rock and
-    // carriage margins raised so that its worst sample's slack lands in [0, 12) mm, where
-    // the check's verdict turns on its samples (step/2 = 10 mm); every third is short, as
-    // between neighbouring holes.
+    // bisection only ever certifies what the sampled check calls clear. Every other move has
+    // the rock and carriage margins raised so that its worst sample's slack lands in
+    // [0, 12) mm, where the check's verdict turns on its samples (step/2 = 10 mm); every
+    // third is short, as between neighbouring holes.
     use jumbo::plan::clearance::{DecidedBy, SweptMove, move_clear_of_rock};
     let s = paper_scene();
     let paper = model(&s, &ClearanceGeometry::paper());
