@@ -287,13 +287,14 @@ fn bisect(
 
 /// When a solid pair is cleared on a piece (module docs): the least slack over the piece,
 /// bounded from lower bounds on the distances at its two ends, is at least the target.
-struct PieceClearing {
+/// `rock_motion` clears its pieces the same way, with slacks for distances.
+pub(super) struct PieceClearing {
     /// The pair's margin + step/2 + the tolerance, mm.
-    target_mm: f64,
+    pub target_mm: f64,
     /// D, the most any core vertex of the moving solid moved between the ends, mm.
-    shift_mm: f64,
+    pub shift_mm: f64,
     /// The piece's deviation from the chord between its ends, mm.
-    deviation_mm: f64,
+    pub deviation_mm: f64,
 }
 
 impl PieceClearing {
@@ -302,7 +303,7 @@ impl PieceClearing {
     /// points at the ends, which are at most D apart, so its distance is at least
     /// max(d_a − λD, d_b − (1 − λ)D) − deviation at chord parameter λ: at least
     /// max((d_a + d_b − D)/2, max(d_a, d_b) − D) − deviation.
-    fn by(&self, low_mm: [f64; 2]) -> bool {
+    pub fn by(&self, low_mm: [f64; 2]) -> bool {
         let [a, b] = low_mm;
         let least = ((a + b - self.shift_mm) / 2.0).max(a.max(b) - self.shift_mm);
         least - self.deviation_mm >= self.target_mm

@@ -23,7 +23,7 @@
 
 use super::ClearanceError;
 use super::boom_solids::PosedBoom;
-use super::certify::{DecidedBy, TOL_MM, solid_shift_mm};
+use super::certify::{DecidedBy, PieceClearing, TOL_MM, solid_shift_mm};
 use super::model::ClearanceModel;
 use super::swept::{MAX_LEVEL, SweptMove, deviation_mm, t_of};
 
@@ -80,9 +80,12 @@ impl Bisection<'_> {
         let (Some((pa, _)), Some((pb, _))) = (mv.posed(a.0), mv.posed(b.0)) else {
             return Ok(false);
         };
-        let shift = shift_mm(pa, pb);
-        let least = ((a.1 + b.1 - shift) / 2.0).max(a.1.max(b.1) - shift);
-        if least - deviation_mm(mv.travel_mm, mv.accel_mm, dt) >= self.need {
+        let clears = PieceClearing {
+            target_mm: self.need,
+            shift_mm: shift_mm(pa, pb),
+            deviation_mm: deviation_mm(mv.travel_mm, mv.accel_mm, dt),
+        };
+        if clears.by([a.1, b.1]) {
             return Ok(true);
         }
         if b.0 - a.0 < 2 || mv.travel_mm * dt <= self.least_mm || self.slacks >= MAX_SLACKS {
