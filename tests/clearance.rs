@@ -558,3 +558,45 @@ fn verdict_only_checks_agree_with_the_whole_checks() {
         "{clear} {breaking_end} {travel}"
     );
 }
+
+#[test]
+fn breach_query_is_exact_when_clear_and_an_upper_bound_when_not() {
+    // `boom_to_boom_or_breach` skips the penetration depth and stops at the first pair below
+    // its margin: on random configurations over the whole ranges it must give the closest
+    // pair exactly whenever the booms keep the margin, and otherwise a negative slack no
+    // lower than the least.
+    let s = paper_scene();
+    let m = model(&s, &ClearanceGeometry::paper());
+    let mut unit = xorshift(0x3c6e_f372_fe94_f82bu64);
+    let (mut clear, mut breach, mut overlapping) = (0, 0, 0);
+    for _ in 0..4000 {
+        let mut q = |side: Side| -> JointVector {
+            let boom = s.rig.boom(side);
+            std::array::from_fn(|i| {
+                let j = &boom.joints[i];
+                j.min + unit() * (j.max - j.min)
+            })
+        };
+        let (l, r) = (q(Side::Left), q(Side::Right));
+        let (pl, pr) = (
+            m.pose(Side::Left, &l).unwrap(),
+            m.pose(Side::Right, &r).unwrap(),
+        );
+        let exact = m.boom_to_boom(&pl, &pr);
+        let quick = m.boom_to_boom_or_breach(&pl, &pr);
+        if exact.is_clear() {
+            clear += 1;
+            assert_eq!(quick.slack_mm(), exact.slack_mm());
+            assert_eq!((quick.a, quick.b), (exact.a, exact.b));
+        } else {
+            breach += 1;
+            overlapping += usize::from(exact.distance_mm < -1.0);
+            assert!(quick.slack_mm() < 0.0, "{quick:?} {exact:?}");
+            assert!(quick.slack_mm() >= exact.slack_mm(), "{quick:?} {exact:?}");
+        }
+    }
+    assert!(
+        clear >= 100 && breach >= 100 && overlapping >= 20,
+        "{clear} {breach} {overlapping}"
+    );
+}

@@ -99,7 +99,7 @@ pub fn scenario_conflicts(
                 continue;
             }
             queries += 1;
-            let c = model.boom_to_boom_bounded(&la.posed, &rb.posed, &bounds);
+            let c = model.boom_to_boom_or_breach_bounded(&la.posed, &rb.posed, &bounds);
             slack_mm[a][b] = c.slack_mm();
             measured[a][b] = true;
             if !c.is_clear() {

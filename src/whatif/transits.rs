@@ -104,7 +104,7 @@ pub fn transit_conflicts(
                 | (Place::Park(l, _), Place::Stay(_, r, _))
                 | (Place::Stay(_, l, _), Place::Park(r, _)) => {
                     // A park against a stay or a park: exact, as the timeline measures it.
-                    if model.boom_to_boom(l, r).slack_mm() < 0.0 {
+                    if model.boom_to_boom_or_breach(l, r).slack_mm() < 0.0 {
                         parks.push(ActivityConflict { left: a, right: b });
                     }
                     continue;
@@ -253,9 +253,9 @@ impl Ctx<'_> {
     ) -> f64 {
         let measure = || {
             if side == Side::Left {
-                self.model.boom_to_boom(posed, other).slack_mm()
+                self.model.boom_to_boom_or_breach(posed, other).slack_mm()
             } else {
-                self.model.boom_to_boom(other, posed).slack_mm()
+                self.model.boom_to_boom_or_breach(other, posed).slack_mm()
             }
         };
         let (Some(e), Some(h)) = (end, hole) else {

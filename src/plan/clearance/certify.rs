@@ -255,7 +255,7 @@ fn bisect(
             for (n, (e, p)) in ends.into_iter().enumerate() {
                 let d = &mut slots[e].exact[bit];
                 if d.is_nan() {
-                    *d = p.solids()[si].signed_distance(o);
+                    *d = p.solids()[si].signed_distance_upto(o, margin(si, sj) - TOL_MM);
                 }
                 if *d - margin(si, sj) < -TOL_MM {
                     return Ok(Bisected::Decided(true));

@@ -134,6 +134,36 @@ impl ClearanceModel {
         b: &PosedBoom,
         capsules_mm: &[f64; 16],
     ) -> Clearance {
+        self.boom_to_boom_by(a, b, capsules_mm, false)
+    }
+
+    /// [`Self::boom_to_boom`] when the booms keep the margin. When they do not, the first
+    /// pair found breaking it, with a distance no lower than that pair's (its penetration
+    /// depth is not measured, [`Solid::signed_distance_upto`]), not necessarily the closest
+    /// pair: for tests that only need the sign of the slack, or its value when it is ≥ 0.
+    pub fn boom_to_boom_or_breach(&self, a: &PosedBoom, b: &PosedBoom) -> Clearance {
+        self.boom_to_boom_or_breach_bounded(a, b, &capsule_bounds_mm(a, b))
+    }
+
+    /// [`Self::boom_to_boom_or_breach`] given [`capsule_bounds_mm`] of the same two booms.
+    pub fn boom_to_boom_or_breach_bounded(
+        &self,
+        a: &PosedBoom,
+        b: &PosedBoom,
+        capsules_mm: &[f64; 16],
+    ) -> Clearance {
+        self.boom_to_boom_by(a, b, capsules_mm, true)
+    }
+
+    /// The pair loop of [`Self::boom_to_boom_bounded`]; `breach` stops it at the first pair
+    /// below its margin, measured by [`Solid::signed_distance_upto`].
+    fn boom_to_boom_by(
+        &self,
+        a: &PosedBoom,
+        b: &PosedBoom,
+        capsules_mm: &[f64; 16],
+        breach: bool,
+    ) -> Clearance {
         let (sa, sb) = (a.solids(), b.solids());
         let m = &self.geometry.margins;
         let is_arm = |n: &SolidName| {
@@ -164,9 +194,16 @@ impl ClearanceModel {
             if lower >= best.0 {
                 break;
             }
-            let d = sa[i].signed_distance(&sb[j]);
+            let d = if breach {
+                sa[i].signed_distance_upto(&sb[j], margin(i, j))
+            } else {
+                sa[i].signed_distance(&sb[j])
+            };
             if d - margin(i, j) < best.0 {
                 best = (d - margin(i, j), d, i, j);
+            }
+            if breach && best.0 < 0.0 {
+                break;
             }
         }
         Clearance {

@@ -140,7 +140,7 @@ impl ClearanceModel {
         step_mm: f64,
     ) -> Result<bool, ClearanceError> {
         let m = self.motion_by(side, from, to, step_mm, true, |posed| {
-            self.boom_to_boom(posed, other)
+            self.boom_to_boom_or_breach(posed, other)
         })?;
         Ok(m.is_clear())
     }

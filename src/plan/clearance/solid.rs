@@ -142,17 +142,29 @@ impl Solid {
     /// Signed distance to `other`, mm: the gap when apart, minus the penetration depth when
     /// they overlap.
     pub fn signed_distance(&self, other: &Solid) -> f64 {
-        core_signed_distance(&self.core, &other.core) - self.radius_mm - other.radius_mm
+        core_signed_distance(&self.core, &other.core, true) - self.radius_mm - other.radius_mm
+    }
+
+    /// [`Self::signed_distance`] wherever that is at least `breach_mm`. Where the cores
+    /// overlap and −(both radii) is already below `breach_mm`, it gives −(both radii)
+    /// instead: the distance at which the cores touch. That is below `breach_mm` and no
+    /// lower than the signed distance; the penetration depth (an EPA) is not measured. For
+    /// tests that only need to know that the solids are closer than `breach_mm`.
+    pub fn signed_distance_upto(&self, other: &Solid, breach_mm: f64) -> f64 {
+        let radii = self.radius_mm + other.radius_mm;
+        core_signed_distance(&self.core, &other.core, -radii >= breach_mm) - radii
     }
 }
 
-fn core_signed_distance(a: &Core, b: &Core) -> f64 {
+/// The cores' signed distance; where they overlap, minus the penetration depth if `depth`,
+/// else 0.
+fn core_signed_distance(a: &Core, b: &Core, depth: bool) -> f64 {
     match (a, b) {
         (Core::Segment(s1), Core::Segment(s2)) => segment_distance(s1, s2),
         (Core::Cuboid(c1, p1, _), Core::Cuboid(c2, p2, _)) => {
             let pos12 = p1.inv_mul(p2);
             let d = distance_cuboid_cuboid(&pos12, c1, c2);
-            if d > 0.0 {
+            if d > 0.0 || !depth {
                 d
             } else {
                 // EPA rather than parry's cuboid SAT contact, which reports 0 when a vertex
@@ -164,7 +176,7 @@ fn core_signed_distance(a: &Core, b: &Core) -> f64 {
         (Core::Segment(s), Core::Cuboid(c, p, _)) | (Core::Cuboid(c, p, _), Core::Segment(s)) => {
             // The segment is in query coordinates, i.e. at the identity pose.
             let d = distance_support_map_support_map(p, s, c);
-            if d > 0.0 {
+            if d > 0.0 || !depth {
                 d
             } else {
                 contact_support_map_support_map(p, s, c, 0.0).map_or(0.0, |c| c.dist.min(0.0))

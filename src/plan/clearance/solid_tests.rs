@@ -64,6 +64,30 @@ fn box_and_capsule_at_known_offset() {
 }
 
 #[test]
+fn distance_upto_skips_the_depth_only_below_the_breach() {
+    // Boxes overlapping by 100 mm: the exact signed distance is −100; asked only whether
+    // they are closer than 10 mm, the query may answer 0 (cores touching), which is below
+    // 10 and no lower than −100; asked about −200 mm, it must measure the depth.
+    let a = boxed(Vector3::zeros(), Vector3::repeat(500.0));
+    let d = boxed(Vector3::new(900.0, 0.0, 0.0), Vector3::repeat(500.0));
+    assert_eq!(a.signed_distance_upto(&d, 10.0), 0.0);
+    assert!((a.signed_distance_upto(&d, -200.0) + 100.0).abs() < 1e-9);
+    // A capsule whose axis enters the box: −(its radius) in place of minus the depth.
+    let cap = Solid::capsule(
+        N,
+        Vector3::new(400.0, 0.0, -2000.0),
+        Vector3::new(400.0, 0.0, 2000.0),
+        100.0,
+    );
+    assert_eq!(a.signed_distance_upto(&cap, 0.0), -100.0);
+    assert!((a.signed_distance(&cap) + 200.0).abs() < 1e-9);
+    assert!((a.signed_distance_upto(&cap, -300.0) + 200.0).abs() < 1e-9);
+    // Apart: exact whatever the breach.
+    let far = boxed(Vector3::new(2000.0, 0.0, 0.0), Vector3::repeat(500.0));
+    assert!((a.signed_distance_upto(&far, 1e6) - 1000.0).abs() < 1e-9);
+}
+
+#[test]
 fn boxes_apart_rotated_and_overlapping() {
     let a = boxed(Vector3::zeros(), Vector3::repeat(500.0));
     let b = boxed(

@@ -73,7 +73,11 @@ pub(super) fn at_tight_end(
     })
 }
 
-/// The signed distance of solid pair `bit` at key `k` (posed and cached first), mm.
+/// The signed distance of solid pair `bit` at key `k` (posed and cached first), mm, exact
+/// down to a slack of −1e-3 mm; below it, where the cores overlap, the distance at which
+/// they touch, −(both radii) ([`super::solid::Solid::signed_distance_upto`]): [`probe`]
+/// needs no more than that it breaks the margin, and [`narrow`] clamps every distance to
+/// −(both radii) from below anyway.
 fn pair_distance(
     model: &ClearanceModel,
     t: &mut SweptMove,
@@ -82,8 +86,9 @@ fn pair_distance(
     bit: usize,
 ) -> Result<f64, ClearanceError> {
     t.pose_at_key(model, k)?;
+    let breach_mm = pair_margin_mm(model, bit) - TOL_MM;
     Ok(t.posed(k).map_or(f64::INFINITY, |(p, _)| {
-        p.solids()[bit / 4].signed_distance(&other.solids()[bit % 4])
+        p.solids()[bit / 4].signed_distance_upto(&other.solids()[bit % 4], breach_mm)
     }))
 }
 
