@@ -19,8 +19,12 @@
 //! nominal configuration on that boom, goes to a second test: the bounding capsules of the
 //! 4 × 4 solid pairs (`Solid::distance_lower_bound`, each a lower bound on that pair's
 //! signed distance); if every one is at least the larger of the two boom-to-boom margins,
-//! the pair is clear. Only what survives both is measured exactly
-//! (`ClearanceModel::boom_to_boom`). No conflict can be missed (and
+//! the pair is clear. Only what survives both needs an exact distance
+//! (`ClearanceModel::boom_to_boom`) to decide it; the pairs the capsules clear are measured
+//! too, with the bounds at hand, because the transit conflicts ([`super::transits`]) need
+//! every pair's slack as a move's end, and measure the pairs the first bound cleared when
+//! they get to them. A slack below 0 is only known to be below 0
+//! (`ClearanceModel::boom_to_boom_or_breach`). No conflict can be missed (and
 //! `tests/whatif_plan.rs` compares with a brute force); the what-if also re-measures every
 //! pair of stays the safe times let overlap, without either bound
 //! ([`overlapping_violations`]), as a check.
@@ -42,11 +46,12 @@ use crate::rig::Side;
 pub struct HoleConflicts {
     /// Left hole × right hole pairs closer than the margin, in (left, right) order.
     pub conflicts: Vec<Conflict>,
-    /// Pairs that needed a distance query.
+    /// Pairs that needed a distance query to be decided (neither bound cleared them).
     pub queries: usize,
     /// `slack_mm[a][b]`: the slack of hole a on the left against hole b on the right, mm:
-    /// measured where queried, else the (non-negative) lower bound that cleared the pair;
-    /// +∞ where the pair was not examined (not both assigned to those booms).
+    /// measured where the nominal bound did not clear the pair (below 0: some negative
+    /// value no lower than the slack), else that (non-negative) bound; +∞ where the pair
+    /// was not examined (not both assigned to those booms).
     pub slack_mm: Vec<Vec<f64>>,
     /// `measured[a][b]`: whether `slack_mm[a][b]` was measured (else it is a bound).
     pub measured: Vec<Vec<bool>>,
@@ -93,15 +98,15 @@ pub fn scenario_conflicts(
                 continue;
             }
             let bounds = capsule_bounds_mm(&la.posed, &rb.posed);
-            let capsules = capsule_slack_mm(model, &bounds);
-            if capsules >= 0.0 {
-                slack_mm[a][b] = capsules;
-                continue;
-            }
-            queries += 1;
             let c = model.boom_to_boom_or_breach_bounded(&la.posed, &rb.posed, &bounds);
             slack_mm[a][b] = c.slack_mm();
             measured[a][b] = true;
+            if capsule_slack_mm(model, &bounds) >= 0.0 {
+                // Clear already; measured all the same, with the bounds at hand, since the
+                // transit conflicts need every pair's slack (as a move's end).
+                continue;
+            }
+            queries += 1;
             if !c.is_clear() {
                 conflicts.push(Conflict { left: a, right: b });
             }

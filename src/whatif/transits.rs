@@ -91,6 +91,7 @@ pub fn transit_conflicts(
         pruning,
         hole_slack_mm: RefCell::new(holes.slack_mm.clone()),
         measured: RefCell::new(holes.measured.clone()),
+        park_slack_mm: std::array::from_fn(|_| RefCell::new(vec![f64::NAN; holes.slack_mm.len()])),
     };
     let mut counts = TransitCounts::default();
     let mut out = Vec::new();
@@ -197,6 +198,10 @@ struct Ctx<'a> {
     /// needs it and it is measured.
     hole_slack_mm: RefCell<Vec<Vec<f64>>>,
     measured: RefCell<Vec<Vec<bool>>>,
+    /// `park_slack_mm[k][h]`: the slack of boom k at its park against the other boom at
+    /// hole h, mm, once measured (NaN until then): a park is the end of two transits and a
+    /// standing configuration twice, so each is needed up to four times.
+    park_slack_mm: [RefCell<Vec<f64>>; 2],
 }
 
 impl Ctx<'_> {
@@ -241,6 +246,21 @@ impl Ctx<'_> {
         Ok(!model.boxes_apart(&tf, u.mv.fine(model, step)?))
     }
 
+    /// The slack of the `park_side` boom at its park against the other boom at hole `hole`,
+    /// measured (`measure`) the first time it is asked for.
+    fn park_slack(&self, park_side: Side, hole: usize, measure: impl Fn() -> f64) -> f64 {
+        let mut cache = self.park_slack_mm[usize::from(park_side == Side::Right)].borrow_mut();
+        match cache.get_mut(hole) {
+            Some(s) => {
+                if s.is_nan() {
+                    *s = measure();
+                }
+                *s
+            }
+            None => measure(),
+        }
+    }
+
     /// The slack of a move's end (`end`: hole, or park with solids `posed`) on the `side`
     /// boom against the other boom at hole `hole` (solids `other`), mm.
     fn end_slack_mm(
@@ -258,8 +278,11 @@ impl Ctx<'_> {
                 self.model.boom_to_boom_or_breach(other, posed).slack_mm()
             }
         };
-        let (Some(e), Some(h)) = (end, hole) else {
-            return measure();
+        let (e, h) = match (end, hole) {
+            (Some(e), Some(h)) => (e, h),
+            (None, Some(h)) => return self.park_slack(side, h, measure),
+            (Some(e), None) => return self.park_slack(side.other(), e, measure),
+            (None, None) => return measure(),
         };
         let (a, b) = if side == Side::Left { (e, h) } else { (h, e) };
         let mut slack = self.hole_slack_mm.borrow_mut();

@@ -69,6 +69,9 @@ const GRID_MM: f64 = 50.0;
 /// Grid levels at most (2^GRID_LEVELS pieces).
 const GRID_LEVELS: u32 = 7;
 
+/// The least chunk of posed solids a move allocates.
+const CHUNK_LEAST: usize = 4;
+
 /// Deepest bisection level (pieces of 1/2^MAX_LEVEL of the move).
 pub const MAX_LEVEL: u32 = 12;
 
@@ -107,11 +110,13 @@ pub struct SweptMove {
     pub accel_mm: f64,
     grid: Option<u32>,
     fine: Option<BoomBoxes>,
-    /// Where the solids at dyadic t = k / 2^MAX_LEVEL are in `posed`, by k.
+    /// Where the solids at dyadic t = k / 2^MAX_LEVEL are in `posed`, by k: chunk << 16 |
+    /// place in the chunk.
     dyadic: HashMap<u64, u32, Mix>,
-    /// Solids and exact boxes at the dyadic t computed (kept out of the map, so that growing
-    /// it moves indices, not solids).
-    posed: Vec<(PosedBoom, BoomBoxes)>,
+    /// Solids and exact boxes at the dyadic t computed, in chunks that are never grown
+    /// beyond the capacity they were made with, so that posing more never moves (copies)
+    /// the solids already posed; a new chunk holds at least as many as all before it.
+    posed: Vec<Vec<(PosedBoom, BoomBoxes)>>,
 }
 
 impl SweptMove {
@@ -146,7 +151,11 @@ impl SweptMove {
         } else if k == 1 << MAX_LEVEL {
             Some((&self.ends[1], &self.end_boxes[1]))
         } else {
-            let (p, b) = self.posed.get(*self.dyadic.get(&k)? as usize)?;
+            let i = *self.dyadic.get(&k)?;
+            let (p, b) = self
+                .posed
+                .get((i >> 16) as usize)?
+                .get((i & 0xffff) as usize)?;
             Some((p, b))
         }
     }
@@ -162,9 +171,16 @@ impl SweptMove {
                 std::array::from_fn(|j| self.from[j] + t * (self.to[j] - self.from[j]));
             let posed = model.pose(self.side, &q)?;
             let boxes = BoomBoxes::of(&posed);
-            // At most 2^MAX_LEVEL − 1 keys, so the index fits.
-            e.insert(self.posed.len() as u32);
-            self.posed.push((posed, boxes));
+            let chunks = &mut self.posed;
+            if chunks.last().is_none_or(|c| c.len() == c.capacity()) {
+                let before: usize = chunks.iter().map(Vec::len).sum();
+                chunks.push(Vec::with_capacity(before.max(CHUNK_LEAST)));
+            }
+            let chunk = chunks.len() - 1;
+            let c = &mut chunks[chunk];
+            // At most 2^MAX_LEVEL − 1 keys in all, so chunk and place fit 16 bits each.
+            e.insert(((chunk as u32) << 16) | c.len() as u32);
+            c.push((posed, boxes));
         }
         Ok(())
     }
@@ -187,11 +203,16 @@ impl SweptMove {
         Ok(g)
     }
 
-    /// Room in `posed` for every inner key of level `g` (up to level [`GRID_LEVELS`]), so
-    /// that posing them does not move the solids already posed.
+    /// Room in `posed` for every inner key of level `g` (up to level [`GRID_LEVELS`]) in
+    /// one chunk, unless the last chunk has it already.
     fn reserve_level(&mut self, g: u32) {
         let keys = (1usize << g.min(GRID_LEVELS)) - 1;
-        self.posed.reserve(keys.saturating_sub(self.posed.len()));
+        let before: usize = self.posed.iter().map(Vec::len).sum();
+        let want = keys.saturating_sub(before);
+        let room = self.posed.last().map_or(0, |c| c.capacity() - c.len());
+        if want > room {
+            self.posed.push(Vec::with_capacity(want.max(before)));
+        }
     }
 
     /// Whether the swept boxes of [`Self::fine`] are computed yet.
