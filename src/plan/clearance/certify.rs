@@ -40,7 +40,9 @@
 //!   cleared on the piece when that bound less the deviation (the ends' distances from the
 //!   bounding capsules, when that is already enough, else measured), or the gap of the
 //!   piece's grown boxes to the standing boxes, is at least its margin + step/2 + 1e-3 mm;
-//!   **clear** once every pair is cleared on every piece.
+//!   **clear** once every pair is cleared on every piece. A pair whose swept boxes (rule
+//!   3's, which hold the moving solid over the whole move) are that far from the standing
+//!   solid's box is cleared on every piece before the first.
 //!
 //! What neither decides (a move that passes within about step/2 of the margin, where pieces
 //! become too short to split) goes to the motion check. So does a pair as soon as one of its
@@ -193,12 +195,23 @@ fn bisect(
     let mut slots: Vec<EndSlot> = (0..grid_ends as u64)
         .map(|j| EndSlot::new(j << (MAX_LEVEL - g0)))
         .collect();
+    // Pairs whose swept boxes (rule 3's, which hold the moving solid over the whole move)
+    // are that far from the standing solid's box are cleared on every piece at once.
+    let mut first = u16::MAX;
+    if let Some(swept) = t.fine_boxes() {
+        for bit in 0..16 {
+            let (si, sj) = (bit / 4, bit % 4);
+            if swept.boxes[si].gap_mm(&other_boxes.boxes[sj]) >= need + margin(si, sj) {
+                first &= !(1 << bit);
+            }
+        }
+    }
     // (level, index, pairs still to clear as a bit mask, slots of its two ends): the piece
     // [i, i+1] / 2^level. From the coarse grid's pieces (its solids are computed): coarser
     // ones rarely clear.
     let mut stack: Vec<(u32, u64, u16, [usize; 2])> = (0..1u64 << g0)
         .rev()
-        .map(|i| (g0, i, u16::MAX, [i as usize, i as usize + 1]))
+        .map(|i| (g0, i, first, [i as usize, i as usize + 1]))
         .collect();
     while let Some((level, i, mut active, piece_slots)) = stack.pop() {
         let dt = t_piece(level);
