@@ -142,7 +142,12 @@ pub(super) fn vertex_shift_mm(a: &PosedBoom, b: &PosedBoom, solid: usize) -> f64
 pub(super) fn solid_shift_mm(a: &Solid, b: &Solid) -> f64 {
     let (va, n) = a.core_vertices();
     let (vb, _) = b.core_vertices();
-    (0..n).map(|k| (vb[k] - va[k]).length()).fold(0.0, f64::max)
+    // The root of the largest square: the largest root, exactly (the root is monotone and
+    // correctly rounded), for one root instead of eight.
+    (0..n)
+        .map(|k| (vb[k] - va[k]).length_squared())
+        .fold(0.0, f64::max)
+        .sqrt()
 }
 
 /// The margin of solid pair `bit` (moving solid bit / 4 against standing solid bit % 4;
@@ -192,9 +197,9 @@ fn bisect(
     // pieces carry their ends' slots.
     let g0 = t.grid(model)?;
     let grid_ends = (1usize << g0) + 1;
-    let mut slots: Vec<EndSlot> = (0..grid_ends as u64)
-        .map(|j| EndSlot::new(j << (MAX_LEVEL - g0)))
-        .collect();
+    // Room for one split of every grid piece before the slots move.
+    let mut slots: Vec<EndSlot> = Vec::with_capacity(2 * grid_ends);
+    slots.extend((0..grid_ends as u64).map(|j| EndSlot::new(j << (MAX_LEVEL - g0))));
     // Pairs whose swept boxes (rule 3's, which hold the moving solid over the whole move)
     // are that far from the standing solid's box are cleared on every piece at once.
     let mut first = u16::MAX;
