@@ -39,6 +39,14 @@ fn xorshift(mut state: u64) -> impl FnMut() -> f64 {
     }
 }
 
+/// Joints drawn uniformly over `boom`'s ranges from `unit`, one draw per joint in order.
+fn anywhere(boom: &jumbo::rig::Boom, unit: &mut impl FnMut() -> f64) -> JointVector {
+    std::array::from_fn(|i| {
+        let j = &boom.joints[i];
+        j.min + unit() * (j.max - j.min)
+    })
+}
+
 fn paper_scene() -> Scene {
     let rig = paper_rig();
     let site = paper_site();
@@ -297,13 +305,7 @@ fn swept_boxes_hold_every_configuration_of_the_move() {
     for side in Side::BOTH {
         let boom = s.rig.boom(side);
         for _ in 0..40 {
-            let mut q = || -> JointVector {
-                std::array::from_fn(|i| {
-                    let j = &boom.joints[i];
-                    j.min + unit() * (j.max - j.min)
-                })
-            };
-            let (a, b) = (q(), q());
+            let (a, b) = (anywhere(boom, &mut unit), anywhere(boom, &mut unit));
             let (pa, pb) = (m.pose(side, &a).unwrap(), m.pose(side, &b).unwrap());
             let mut mv = SweptMove::new(&m, side, (&a, &pa), (&b, &pb));
             let fine = *mv.fine(&m, DEFAULT_MOTION_STEP_MM).unwrap();
@@ -344,13 +346,7 @@ fn move_vs_standing_gives_the_motion_checks_verdict() {
     let mut feed_by = std::collections::BTreeMap::new();
     let feed = s.rig.left.joints.iter().position(|j| !j.kind.is_revolute());
     for case in 0..4500 {
-        let mut q = |side: Side| -> JointVector {
-            let boom = s.rig.boom(side);
-            std::array::from_fn(|i| {
-                let j = &boom.joints[i];
-                j.min + unit() * (j.max - j.min)
-            })
-        };
+        let mut q = |side: Side| anywhere(s.rig.boom(side), &mut unit);
         let (a, far, other) = (q(Side::Left), q(Side::Left), q(Side::Right));
         let feed_only = case >= 3000;
         // Every third move is short, as between neighbouring holes.
@@ -519,13 +515,7 @@ fn verdict_only_checks_agree_with_the_whole_checks() {
     let (mut clear, mut breaking_end, mut travel) = (0, 0, 0);
     for case in 0..3000 {
         let side = Side::BOTH[case % 2];
-        let mut q = |side: Side| -> JointVector {
-            let boom = s.rig.boom(side);
-            std::array::from_fn(|i| {
-                let j = &boom.joints[i];
-                j.min + unit() * (j.max - j.min)
-            })
-        };
+        let mut q = |side: Side| anywhere(s.rig.boom(side), &mut unit);
         let (a, far, other) = (q(side), q(side), q(side.other()));
         let b: JointVector = if case % 3 == 0 {
             std::array::from_fn(|i| a[i] + 0.02 * (far[i] - a[i]))
@@ -570,13 +560,7 @@ fn breach_query_is_exact_when_clear_and_an_upper_bound_when_not() {
     let mut unit = xorshift(0x3c6e_f372_fe94_f82bu64);
     let (mut clear, mut breach, mut overlapping) = (0, 0, 0);
     for _ in 0..4000 {
-        let mut q = |side: Side| -> JointVector {
-            let boom = s.rig.boom(side);
-            std::array::from_fn(|i| {
-                let j = &boom.joints[i];
-                j.min + unit() * (j.max - j.min)
-            })
-        };
+        let mut q = |side: Side| anywhere(s.rig.boom(side), &mut unit);
         let (l, r) = (q(Side::Left), q(Side::Right));
         let (pl, pr) = (
             m.pose(Side::Left, &l).unwrap(),
