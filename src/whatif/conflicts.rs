@@ -98,15 +98,12 @@ pub fn scenario_conflicts(
                 continue;
             }
             let bounds = capsule_bounds_mm(&la.posed, &rb.posed);
+            // Measured even where the capsules clear it (then it is clear, and counts as no
+            // query), with the bounds at hand: the transits need every slack as a move's end.
             let c = model.boom_to_boom_or_breach_bounded(&la.posed, &rb.posed, &bounds);
             slack_mm[a][b] = c.slack_mm();
             measured[a][b] = true;
-            if capsule_slack_mm(model, &bounds) >= 0.0 {
-                // Clear already; measured all the same, with the bounds at hand, since the
-                // transit conflicts need every pair's slack (as a move's end).
-                continue;
-            }
-            queries += 1;
+            queries += usize::from(capsule_slack_mm(model, &bounds) < 0.0);
             if !c.is_clear() {
                 conflicts.push(Conflict { left: a, right: b });
             }

@@ -171,13 +171,9 @@ impl SweptMove {
                 std::array::from_fn(|j| self.from[j] + t * (self.to[j] - self.from[j]));
             let posed = model.pose(self.side, &q)?;
             let boxes = BoomBoxes::of(&posed);
-            let chunks = &mut self.posed;
-            if chunks.last().is_none_or(|c| c.len() == c.capacity()) {
-                let before: usize = chunks.iter().map(Vec::len).sum();
-                chunks.push(Vec::with_capacity(before.max(CHUNK_LEAST)));
-            }
-            let chunk = chunks.len() - 1;
-            let c = &mut chunks[chunk];
+            Self::make_room(&mut self.posed, 1);
+            let chunk = self.posed.len() - 1;
+            let c = &mut self.posed[chunk];
             // At most 2^MAX_LEVEL − 1 keys in all, so chunk and place fit 16 bits each.
             e.insert(((chunk as u32) << 16) | c.len() as u32);
             c.push((posed, boxes));
@@ -208,10 +204,16 @@ impl SweptMove {
     fn reserve_level(&mut self, g: u32) {
         let keys = (1usize << g.min(GRID_LEVELS)) - 1;
         let before: usize = self.posed.iter().map(Vec::len).sum();
-        let want = keys.saturating_sub(before);
-        let room = self.posed.last().map_or(0, |c| c.capacity() - c.len());
+        Self::make_room(&mut self.posed, keys.saturating_sub(before));
+    }
+
+    /// Room for `want` more in the last chunk of `posed`, else a new chunk with room for
+    /// at least that, for as many as all before it, and for [`CHUNK_LEAST`].
+    fn make_room(posed: &mut Vec<Vec<(PosedBoom, BoomBoxes)>>, want: usize) {
+        let room = posed.last().map_or(0, |c| c.capacity() - c.len());
         if want > room {
-            self.posed.push(Vec::with_capacity(want.max(before)));
+            let before: usize = posed.iter().map(Vec::len).sum();
+            posed.push(Vec::with_capacity(want.max(before).max(CHUNK_LEAST)));
         }
     }
 
