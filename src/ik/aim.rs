@@ -12,7 +12,7 @@
 use nalgebra::{Point3, Translation3, Vector2, Vector3};
 
 use super::solver::{IkOptions, solve};
-use super::task::{Row, Task, TaskError};
+use super::task::{BitRegion, Row, Task, TaskError};
 use crate::kinematics::Pose;
 use crate::rig::{Boom, JointVector, Side};
 
@@ -76,6 +76,12 @@ pub fn alignment_task(
             },
         ],
         forward: zg,
+        // The target is on the laser and the feed along it, so the bit is within the
+        // target's offset of where the laser meets the face.
+        bit: BitRegion {
+            centre: laser_in_base,
+            radius_mm: target.norm(),
+        },
     }
 }
 

@@ -3,12 +3,14 @@
 //!
 //! [`task`] states the conditions (a hole: bit on the collar, axis along the direction; a
 //! laser alignment: axis ∥ laser, laser through the target, bit on the face). [`solver`]
-//! finds the joints, one box-constrained [`step`] at a time inside [`bounds`]. [`aim`] builds
-//! the alignment task of the foundation issue.
+//! finds the joints, one box-constrained [`step`] at a time inside [`bounds`];
+//! [`reach_proof`] can prove a task out of reach. [`aim`] builds the alignment task of the
+//! foundation issue.
 
 pub mod aim;
 pub mod bounds;
 pub mod diagnose;
+pub mod reach_proof;
 pub mod solver;
 pub mod step;
 pub mod task;
@@ -16,4 +18,4 @@ pub mod task;
 pub use aim::{AimError, aim};
 pub use diagnose::{Blocking, Unreachable, diagnose};
 pub use solver::{IkOptions, IkOutcome, solve};
-pub use task::{Row, Task};
+pub use task::{BitRegion, Row, Task};

@@ -17,11 +17,14 @@
 //! start when one is given). The first seed that reaches the task wins, so the answer is
 //! deterministic. If none does, a bounded escape (`IkOptions::max_restarts`) restarts from
 //! the best few end points (joints on a limit moved inward; a crawl resumed), see
-//! `Solver::escape`.
+//! `Solver::escape`. With `IkOptions::prove_out_of_reach`, a first seed that fails is
+//! followed by [`super::reach_proof`]'s certificate, and a task it proves out of reach
+//! costs no further seed.
 
 use nalgebra::SVector;
 
 use super::bounds::Bounds;
+use super::reach_proof::out_of_reach;
 use super::step::{Box, Jacobian, constrained_step};
 use super::task::{AXIS_WEIGHT_MM, ROWS, Task, TaskError};
 use crate::kinematics::fk::Chain;
@@ -48,6 +51,10 @@ pub struct IkOptions {
     /// Most restarts of the escape when no seed reaches the task (`Solver::escape`; 0: no
     /// escape).
     pub max_restarts: usize,
+    /// After a first seed that fails, try to prove the task out of reach
+    /// ([`super::reach_proof`]) and stop there if it is: an unsolved outcome is then the
+    /// first seed's end, not the best of every seed's.
+    pub prove_out_of_reach: bool,
 }
 
 impl Default for IkOptions {
@@ -61,6 +68,7 @@ impl Default for IkOptions {
             refine_iterations: 12,
             extra_seeds: 32,
             max_restarts: MAX_RESTARTS,
+            prove_out_of_reach: false,
         }
     }
 }
@@ -79,6 +87,9 @@ pub struct IkOutcome {
     pub iterations: usize,
     /// Seeds tried.
     pub seeds_tried: usize,
+    /// Whether the search stopped on a proof that the task is out of reach
+    /// (`IkOptions::prove_out_of_reach`).
+    pub proven_out_of_reach: bool,
 }
 
 /// Solves `task` for `boom`. `warm` is a previous or nearby solution: it is tried first and
@@ -114,6 +125,7 @@ pub fn solve_within(
     let mut ends: Vec<(JointVector, TaskError)> = Vec::new();
     let mut tried = 0;
     let mut reached = None;
+    let mut proven = false;
     // A fixed seed equal to an earlier one (the preference is the warm start when one is
     // given) would retrace the same descent to the same end. (The Halton points are
     // distinct and inside the box.)
@@ -130,8 +142,21 @@ pub fn solve_within(
             break;
         }
         ends.push((q, err));
+        if opts.prove_out_of_reach
+            && ends.len() == 1
+            && out_of_reach(
+                boom,
+                &bounds,
+                task,
+                opts.tol_position_mm,
+                opts.tol_angle_rad,
+            )
+        {
+            proven = true;
+            break;
+        }
     }
-    if reached.is_none() {
+    if reached.is_none() && !proven {
         // Best end first: the escape starts from the best, and an unsolved outcome is it.
         ends.sort_by(|a, b| score(&a.1).total_cmp(&score(&b.1)));
         if opts.max_restarts > 0 {
@@ -146,6 +171,7 @@ pub fn solve_within(
             solved: true,
             iterations: solver.iterations,
             seeds_tried: tried,
+            proven_out_of_reach: false,
         };
     }
     let (q, err) = ends
@@ -158,6 +184,7 @@ pub fn solve_within(
         solved: false,
         iterations: solver.iterations,
         seeds_tried: tried,
+        proven_out_of_reach: proven,
     }
 }
 

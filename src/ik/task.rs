@@ -43,8 +43,20 @@ pub enum Row {
 pub struct Task {
     /// The conditions.
     pub rows: [Row; ROWS],
-    /// The drill axis must satisfy `Z_6 · forward > 0`.
+    /// The drill axis must satisfy `Z_6 · forward > 0`; the rows put it along `forward`.
     pub forward: Vector3<f64>,
+    /// Where the rows put the bit.
+    pub bit: BitRegion,
+}
+
+/// A ball that holds the bit ({6}'s origin) whenever a task's rows are met (to within their
+/// tolerance more): what `super::reach_proof` reasons from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BitRegion {
+    /// Its centre in {0}, mm.
+    pub centre: Vector3<f64>,
+    /// Its radius, mm.
+    pub radius_mm: f64,
 }
 
 /// Residual split by kind, for reporting.
@@ -89,6 +101,10 @@ impl Task {
                 },
             ],
             forward: u,
+            bit: BitRegion {
+                centre: collar,
+                radius_mm: 0.0,
+            },
         }
     }
 

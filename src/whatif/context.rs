@@ -71,6 +71,7 @@ pub fn hole_ik_options(rig: &Rig) -> IkOptions {
         refine_iterations: 0,
         extra_seeds: 4,
         max_restarts: 0,
+        prove_out_of_reach: true,
         ..IkOptions::default()
     }
 }

@@ -89,7 +89,11 @@ pub fn ideal_readings(
     left_ahead_mm: f64,
     habit: &AlignmentHabit,
 ) -> Result<[Readings; 2], AimError> {
-    let opts = aim_options();
+    // Only whether an aim fails matters here, not its closest attempt.
+    let opts = IkOptions {
+        prove_out_of_reach: true,
+        ..aim_options()
+    };
     let mut out = [[0.0; 6]; 2];
     for (k, side) in Side::BOTH.into_iter().enumerate() {
         let face_z = if side == Side::Left {
