@@ -20,11 +20,10 @@
 //! 4 × 4 solid pairs (`Solid::distance_lower_bound`, each a lower bound on that pair's
 //! signed distance); if every one is at least the larger of the two boom-to-boom margins,
 //! the pair is clear. Only what survives both needs an exact distance
-//! (`ClearanceModel::boom_to_boom`) to decide it; the pairs the capsules clear are measured
-//! too, with the bounds at hand, because the transit conflicts ([`super::transits`]) need
-//! every pair's slack as a move's end, and measure the pairs the first bound cleared when
-//! they get to them. A slack below 0 is only known to be below 0
-//! (`ClearanceModel::boom_to_boom_or_breach`). No conflict can be missed (and
+//! (`ClearanceModel::boom_to_boom`) to decide it. A slack below 0 is only known to be below 0
+//! (`ClearanceModel::boom_to_boom_or_breach`). The transit conflicts ([`super::transits`])
+//! take these slacks as a move's ends, where a bound that cleared the pair does as well as
+//! the slack (see there). No conflict can be missed (and
 //! `tests/whatif_plan.rs` compares with a brute force); the what-if also re-measures every
 //! pair of stays the safe times let overlap, without either bound
 //! ([`overlapping_violations`]), as a check.
@@ -36,7 +35,7 @@
 use super::nominal::NominalPlan;
 use super::replan::Assigned;
 use super::retime::Retimed;
-use crate::plan::clearance::{ClearanceModel, PosedBoom, capsule_bounds_mm};
+use crate::plan::clearance::{ClearanceModel, PosedBoom, capsule_bounds_mm, capsule_slack_mm};
 use crate::plan::sequence::Conflict;
 use crate::plan::sequence::events::span;
 use crate::rig::Side;
@@ -48,13 +47,11 @@ pub struct HoleConflicts {
     pub conflicts: Vec<Conflict>,
     /// Pairs that needed a distance query to be decided (neither bound cleared them).
     pub queries: usize,
-    /// `slack_mm[a][b]`: the slack of hole a on the left against hole b on the right, mm:
-    /// measured where the nominal bound did not clear the pair (below 0: some negative
-    /// value no lower than the slack), else that (non-negative) bound; +∞ where the pair
-    /// was not examined (not both assigned to those booms).
+    /// `slack_mm[a][b]`: a lower bound on the slack of hole a on the left against hole b on
+    /// the right with the slack's sign, mm: the bound that cleared the pair (≥ 0), else
+    /// the measured slack (below 0: some negative value no lower than the slack); +∞ where
+    /// the pair was not examined (not both assigned to those booms).
     pub slack_mm: Vec<Vec<f64>>,
-    /// `measured[a][b]`: whether `slack_mm[a][b]` was measured (else it is a bound).
-    pub measured: Vec<Vec<bool>>,
 }
 
 /// The conflicts among `assigned`, how many pairs needed a distance query, and their slacks.
@@ -84,7 +81,6 @@ pub fn scenario_conflicts(
     let mut queries = 0;
     let n = assigned.len();
     let mut slack_mm = vec![vec![f64::INFINITY; n]; n];
-    let mut measured = vec![vec![false; n]; n];
     for &(a, la, ml) in &left {
         for &(b, rb, mr) in &right {
             let s0 = nominal.slack_mm[a][b];
@@ -98,13 +94,15 @@ pub fn scenario_conflicts(
                 continue;
             }
             let bounds = capsule_bounds_mm(&la.posed, &rb.posed);
-            // Measured even where the capsules clear it (then it is clear, and counts as no
-            // query), with the bounds at hand: the transits need every slack as a move's end.
-            let c = model.boom_to_boom_or_breach_bounded(&la.posed, &rb.posed, &bounds);
-            slack_mm[a][b] = c.slack_mm();
-            measured[a][b] = true;
-            queries += usize::from(capsule_slack_mm(model, &bounds) < 0.0);
-            if !c.is_clear() {
+            let capsules = capsule_slack_mm(model, &bounds);
+            if capsules >= 0.0 {
+                slack_mm[a][b] = capsules;
+                continue;
+            }
+            let slack = model.boom_to_boom_sign_bounded_mm(&la.posed, &rb.posed, &bounds);
+            slack_mm[a][b] = slack;
+            queries += 1;
+            if slack < 0.0 {
                 conflicts.push(Conflict { left: a, right: b });
             }
         }
@@ -113,17 +111,7 @@ pub fn scenario_conflicts(
         conflicts,
         queries,
         slack_mm,
-        measured,
     }
-}
-
-/// A lower bound on the slack from the bounding capsules' bounds (`capsule_bounds_mm`): the
-/// least over solid pairs less the larger boom-to-boom margin, mm (≥ 0: the pair is clear).
-fn capsule_slack_mm(model: &ClearanceModel, capsules_mm: &[f64; 16]) -> f64 {
-    let margin = model.margins().largest_boom_to_boom_mm();
-    capsules_mm
-        .iter()
-        .fold(f64::INFINITY, |least, &c| least.min(c - margin))
 }
 
 /// Stays of the two booms that the safe times let overlap (beyond 1e-9 s) and whose

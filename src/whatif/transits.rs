@@ -16,6 +16,13 @@
 //! only when the round can be finished that way. Stay against stay is
 //! [`super::conflicts`].
 //!
+//! **The ends' slacks**: that rule reads them twice, for an end that breaks a margin (rule 1:
+//! the sign alone) and for ends whose slacks add up to the travel bound (rule 2: a clear,
+//! which is also the motion check's verdict, so the rules after it decide a pair the same way
+//! when lower bounds keep rule 2 from deciding it). So an end whose lower bound is already
+//! ≥ 0 (the stay pairs' bounds of [`super::conflicts`], or the bounding capsules',
+//! `ClearanceModel::boom_to_boom_sign_mm`) is not measured.
+//!
 //! **Deciding a pair**: [`crate::plan::clearance::certify::move_vs_standing`], the rule the
 //! timeline oracle applies too, whose certificates in front of the motion check (the
 //! bisection, and at its tight end a breach or a narrow interval) each imply its verdict ([`Pruning::Coarse`]; [`Pruning::None`] skips the bisection and applies the
@@ -89,8 +96,7 @@ pub fn transit_conflicts(
         model,
         step_mm,
         pruning,
-        hole_slack_mm: RefCell::new(holes.slack_mm.clone()),
-        measured: RefCell::new(holes.measured.clone()),
+        hole_slack_mm: &holes.slack_mm,
         park_slack_mm: std::array::from_fn(|_| RefCell::new(vec![f64::NAN; holes.slack_mm.len()])),
     };
     let mut counts = TransitCounts::default();
@@ -105,7 +111,7 @@ pub fn transit_conflicts(
                 | (Place::Park(l, _), Place::Stay(_, r, _))
                 | (Place::Stay(_, l, _), Place::Park(r, _)) => {
                     // A park against a stay or a park: exact, as the timeline measures it.
-                    if model.boom_to_boom_or_breach(l, r).slack_mm() < 0.0 {
+                    if model.boom_to_boom_sign_mm(l, r) < 0.0 {
                         parks.push(ActivityConflict { left: a, right: b });
                     }
                     continue;
@@ -194,10 +200,8 @@ struct Ctx<'a> {
     model: &'a ClearanceModel,
     step_mm: f64,
     pruning: Pruning,
-    /// Hole slacks: measured, or (where `measured` is false) a lower bound, until an end
-    /// needs it and it is measured.
-    hole_slack_mm: RefCell<Vec<Vec<f64>>>,
-    measured: RefCell<Vec<Vec<bool>>>,
+    /// Hole slacks, or lower bounds on them with their sign ([`HoleConflicts::slack_mm`]).
+    hole_slack_mm: &'a [Vec<f64>],
     /// `park_slack_mm[k][h]`: the slack of boom k at its park against the other boom at
     /// hole h, mm, once measured (NaN until then): a park is the end of two transits and a
     /// standing configuration twice, so each is needed up to four times.
@@ -246,8 +250,9 @@ impl Ctx<'_> {
         Ok(!model.boxes_apart(&tf, u.mv.fine(model, step)?))
     }
 
-    /// The slack of the `park_side` boom at its park against the other boom at hole `hole`,
-    /// measured (`measure`) the first time it is asked for.
+    /// The slack (or a lower bound with its sign) of the `park_side` boom at its park
+    /// against the other boom at hole `hole`, measured (`measure`) the first time it is asked
+    /// for.
     fn park_slack(&self, park_side: Side, hole: usize, measure: impl Fn() -> f64) -> f64 {
         let mut cache = self.park_slack_mm[usize::from(park_side == Side::Right)].borrow_mut();
         match cache.get_mut(hole) {
@@ -261,8 +266,9 @@ impl Ctx<'_> {
         }
     }
 
-    /// The slack of a move's end (`end`: hole, or park with solids `posed`) on the `side`
-    /// boom against the other boom at hole `hole` (solids `other`), mm.
+    /// A lower bound with its sign on the slack of a move's end (`end`: hole, or park with
+    /// solids `posed`) on the `side` boom against the other boom at hole `hole` (solids
+    /// `other`), mm: all that the end rules of `move_vs_standing` need (module docs).
     fn end_slack_mm(
         &self,
         side: Side,
@@ -273,9 +279,9 @@ impl Ctx<'_> {
     ) -> f64 {
         let measure = || {
             if side == Side::Left {
-                self.model.boom_to_boom_or_breach(posed, other).slack_mm()
+                self.model.boom_to_boom_sign_mm(posed, other)
             } else {
-                self.model.boom_to_boom_or_breach(other, posed).slack_mm()
+                self.model.boom_to_boom_sign_mm(other, posed)
             }
         };
         let (e, h) = match (end, hole) {
@@ -285,19 +291,8 @@ impl Ctx<'_> {
             (None, None) => return measure(),
         };
         let (a, b) = if side == Side::Left { (e, h) } else { (h, e) };
-        let mut slack = self.hole_slack_mm.borrow_mut();
-        let mut measured = self.measured.borrow_mut();
-        match (
-            slack.get_mut(a).and_then(|r| r.get_mut(b)),
-            measured.get_mut(a).and_then(|r| r.get_mut(b)),
-        ) {
-            (Some(s), Some(m)) => {
-                if !*m {
-                    *s = measure();
-                    *m = true;
-                }
-                *s
-            }
+        match self.hole_slack_mm.get(a).and_then(|r| r.get(b)) {
+            Some(s) if s.is_finite() => *s,
             _ => measure(),
         }
     }

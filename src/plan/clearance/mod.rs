@@ -32,7 +32,7 @@ pub use geometry::{
     BoomSolidsGeometry, CarriageBodyGeometry, ClearanceGeometry, DrillGeometry, FeedGeometry,
     Margins,
 };
-pub use model::{Clearance, ClearanceModel, capsule_bounds_mm};
+pub use model::{Clearance, ClearanceModel, capsule_bounds_mm, capsule_slack_mm};
 pub use motion::{DEFAULT_MOTION_STEP_MM, MotionBound, MotionClearance};
 pub use name::{BoomPart, RockSurface, SolidName};
 pub use rock::{ARCH_CHORDS, FacePlane};

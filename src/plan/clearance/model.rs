@@ -155,6 +155,59 @@ impl ClearanceModel {
         self.boom_to_boom_by(a, b, capsules_mm, true)
     }
 
+    /// A lower bound on the boom-to-boom slack with the slack's sign, mm: exact where a pair
+    /// breaks its margin (then no lower than that pair's slack, as
+    /// [`Self::boom_to_boom_or_breach`]), else at least 0 but measured only on the pairs whose
+    /// bounding capsules ([`capsule_bounds_mm`]) do not already keep the margin. For tests
+    /// that only ask whether two booms keep the margin, or need a lower bound on the slack.
+    pub fn boom_to_boom_sign_mm(&self, a: &PosedBoom, b: &PosedBoom) -> f64 {
+        self.boom_to_boom_sign_bounded_mm(a, b, &capsule_bounds_mm(a, b))
+    }
+
+    /// [`Self::boom_to_boom_sign_mm`] given [`capsule_bounds_mm`] of the same two booms.
+    pub fn boom_to_boom_sign_bounded_mm(
+        &self,
+        a: &PosedBoom,
+        b: &PosedBoom,
+        capsules_mm: &[f64; 16],
+    ) -> f64 {
+        let (sa, sb) = (a.solids(), b.solids());
+        let margin = |k: usize| self.pair_margin_mm(&sa[k / 4].name, &sb[k % 4].name);
+        let mut least = f64::INFINITY;
+        for (k, capsule) in capsules_mm.iter().enumerate() {
+            let lower = capsule - margin(k);
+            if lower >= 0.0 {
+                least = least.min(lower);
+                continue;
+            }
+            let slack = sa[k / 4].signed_distance_upto(&sb[k % 4], margin(k)) - margin(k);
+            if slack < 0.0 {
+                return slack;
+            }
+            least = least.min(slack);
+        }
+        least
+    }
+
+    /// The margin between solids named `a` and `b` of the two booms, mm.
+    fn pair_margin_mm(&self, a: &SolidName, b: &SolidName) -> f64 {
+        let is_arm = |n: &SolidName| {
+            matches!(
+                n,
+                SolidName::Boom {
+                    part: BoomPart::Arm,
+                    ..
+                }
+            )
+        };
+        let m = &self.geometry.margins;
+        if is_arm(a) && is_arm(b) {
+            m.arm_to_arm_mm
+        } else {
+            m.boom_to_boom_mm
+        }
+    }
+
     /// The pair loop of [`Self::boom_to_boom_bounded`]; `breach` stops it at the first pair
     /// below its margin, measured by [`Solid::signed_distance_upto`].
     fn boom_to_boom_by(
@@ -165,23 +218,7 @@ impl ClearanceModel {
         breach: bool,
     ) -> Clearance {
         let (sa, sb) = (a.solids(), b.solids());
-        let m = &self.geometry.margins;
-        let is_arm = |n: &SolidName| {
-            matches!(
-                n,
-                SolidName::Boom {
-                    part: BoomPart::Arm,
-                    ..
-                }
-            )
-        };
-        let margin = |i: usize, j: usize| {
-            if is_arm(&sa[i].name) && is_arm(&sb[j].name) {
-                m.arm_to_arm_mm
-            } else {
-                m.boom_to_boom_mm
-            }
-        };
+        let margin = |i: usize, j: usize| self.pair_margin_mm(&sa[i].name, &sb[j].name);
         // Rank pairs by their lower bound on the slack (distance less that pair's margin).
         let mut pairs = [(0.0, 0, 0); 16];
         for (k, pair) in pairs.iter_mut().enumerate() {
@@ -283,6 +320,15 @@ impl ClearanceModel {
         }
         worst
     }
+}
+
+/// A lower bound on the boom-to-boom slack from [`capsule_bounds_mm`]: the least over solid
+/// pairs less the larger boom-to-boom margin, mm (≥ 0: the pair keeps the margin).
+pub fn capsule_slack_mm(model: &ClearanceModel, capsules_mm: &[f64; 16]) -> f64 {
+    let margin = model.margins().largest_boom_to_boom_mm();
+    capsules_mm
+        .iter()
+        .fold(f64::INFINITY, |least, &c| least.min(c - margin))
 }
 
 /// The bounding capsules' lower bounds on the signed distance of every solid pair of two
