@@ -69,12 +69,13 @@ pub enum TimingError {
 impl TimingSettings {
     /// Checks every constant; call once when the rig file is loaded.
     pub fn validate(&self) -> Result<(), TimingError> {
-        let positive = |name: &str, value: f64| {
+        // The names are made only for an error: drill and move times check every call.
+        let positive = |name: &dyn Fn() -> String, value: f64| {
             if value.is_finite() && value > 0.0 {
                 Ok(())
             } else {
                 Err(TimingError::NotPositive {
-                    name: name.to_string(),
+                    name: name(),
                     value,
                 })
             }
@@ -89,10 +90,10 @@ impl TimingSettings {
                 })
             }
         };
-        positive("penetration_mm_per_s", self.penetration_mm_per_s)?;
-        positive("retract_mm_per_s", self.retract_mm_per_s)?;
+        positive(&|| "penetration_mm_per_s".into(), self.penetration_mm_per_s)?;
+        positive(&|| "retract_mm_per_s".into(), self.retract_mm_per_s)?;
         for (i, &v) in self.joint_speeds.iter().enumerate() {
-            positive(&format!("joint_speeds[{i}]"), v)?;
+            positive(&|| format!("joint_speeds[{i}]"), v)?;
         }
         duration("collaring_s", self.collaring_s)?;
         duration("settling_s", self.settling_s)
