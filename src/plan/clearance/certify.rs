@@ -230,7 +230,8 @@ fn bisect(
         let (Some((pa, ba)), Some((pb, bb))) = (t.posed(ends[0]), t.posed(ends[1])) else {
             return Ok(Bisected::Undecided);
         };
-        let mut shift = [f64::NAN; 4];
+        let mut shift = t.piece_shifts(level, i);
+        let shifts_known = shift;
         // The piece's boxes: the ends' union grown by the deviation.
         let piece: [_; 4] =
             std::array::from_fn(|si| ba.boxes[si].union(&bb.boxes[si]).inflated(dev));
@@ -288,6 +289,10 @@ fn bisect(
                     break;
                 }
             }
+        }
+        let measured = shift.iter().zip(&shifts_known).any(|(a, b)| a.is_nan() != b.is_nan());
+        if measured {
+            t.keep_piece_shifts(level, i, shift);
         }
         if active == 0 {
             continue;

@@ -117,6 +117,15 @@ pub struct SweptMove {
     /// beyond the capacity they were made with, so that posing more never moves (copies)
     /// the solids already posed; a new chunk holds at least as many as all before it.
     posed: Vec<Vec<(PosedBoom, BoomBoxes)>>,
+    /// The most any core vertex of each solid moved between the ends of a piece, by piece
+    /// ([`piece_id`]), NaN where not measured: a property of the move alone, which the
+    /// bisection asks for again against every standing configuration.
+    shifts: HashMap<u64, [f64; 4], Mix>,
+}
+
+/// The key of piece [i, i + 1] / 2^level in [`SweptMove`]'s piece caches (heap numbering).
+fn piece_id(level: u32, i: u64) -> u64 {
+    (1u64 << level) | i
 }
 
 impl SweptMove {
@@ -141,6 +150,7 @@ impl SweptMove {
             fine: None,
             dyadic: HashMap::default(),
             posed: Vec::new(),
+            shifts: HashMap::default(),
         }
     }
 
@@ -215,6 +225,20 @@ impl SweptMove {
             let before: usize = posed.iter().map(Vec::len).sum();
             posed.push(Vec::with_capacity(want.max(before).max(CHUNK_LEAST)));
         }
+    }
+
+    /// The vertex shifts of piece [i, i + 1] / 2^level measured so far (NaN where not).
+    pub fn piece_shifts(&self, level: u32, i: u64) -> [f64; 4] {
+        self.shifts
+            .get(&piece_id(level, i))
+            .copied()
+            .unwrap_or([f64::NAN; 4])
+    }
+
+    /// Keeps the vertex shifts of piece [i, i + 1] / 2^level for the next standing
+    /// configuration.
+    pub fn keep_piece_shifts(&mut self, level: u32, i: u64, shifts: [f64; 4]) {
+        self.shifts.insert(piece_id(level, i), shifts);
     }
 
     /// Whether the swept boxes of [`Self::fine`] are computed yet.
