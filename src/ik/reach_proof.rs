@@ -23,7 +23,7 @@
 //! axis 1); t and r are 1-Lipschitz in the tip, so a sub-box whose centre misses either
 //! window by more than that holds no solution. The task is out of reach when every sub-box
 //! is ruled out; the search gives up (proves nothing) when a sub-box smaller than
-//! [`FINEST_MM`] survives or after [`MOST_BOXES`] boxes.
+//! `FINEST_MM` survives or after `MOST_BOXES` boxes.
 
 use nalgebra::Vector3;
 

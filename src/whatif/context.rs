@@ -61,7 +61,9 @@ pub fn nominal_scenario() -> Scenario {
 /// 48 937 targets no seed reached in `jumbo whatif --trials 8` (every method; counted over
 /// every solve of the run, the nominal plan's too, which keeps its escape), and dropping it
 /// here left that run's CSV, and that of `--seed 7 --trials 3 --muck 0:1000:50`,
-/// byte-identical.
+/// byte-identical. A solve whose first seed fails tries to prove the hole out of reach
+/// (`IkOptions::prove_out_of_reach`) before the others: only whether it is reached matters
+/// here.
 pub fn hole_ik_options(rig: &Rig) -> IkOptions {
     IkOptions {
         margin_rad: rig.planning.ik_margin_deg.to_radians(),

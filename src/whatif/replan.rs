@@ -14,7 +14,8 @@
 //!    missed, in 30 643 tries (`jumbo whatif --trials 8`, every method). A (hole, boom) the
 //!    nominal plan could not use starts from the nominal IK's closest attempt (and the
 //!    mid-range) only: such pairs are most of the failing solves, and a failing solve costs
-//!    every seed. The boom the nominal plan drills the hole with is tried first, the other
+//!    every seed, unless `ik::reach_proof` shows the target out of reach after the first
+//!    (`IkOptions::prove_out_of_reach`). The boom the nominal plan drills the hole with is tried first, the other
 //!    only if it fails.
 //! 3. Static clearance to rock and carriage at the estimated pose (what the planner
 //!    believes), re-solving with the feed turned like the full plan

@@ -290,7 +290,10 @@ fn bisect(
                 }
             }
         }
-        let measured = shift.iter().zip(&shifts_known).any(|(a, b)| a.is_nan() != b.is_nan());
+        let measured = shift
+            .iter()
+            .zip(&shifts_known)
+            .any(|(a, b)| a.is_nan() != b.is_nan());
         if measured {
             t.keep_piece_shifts(level, i, shift);
         }
