@@ -59,8 +59,8 @@ impl Wrist {
             JointKind::Prismatic { .. } => None,
         };
         let (d2, d3, d4, d5) = (d(1)?, d(2)?, d(3)?, d(4)?);
-        d(0)?;
-        if j[5].kind.is_revolute() || j[3].a_prev != 0.0 || d4 != 0.0 || j[5].a_prev != 0.0 {
+        let five_then_feed = j[0].kind.is_revolute() && !j[5].kind.is_revolute();
+        if !five_then_feed || j[3].a_prev != 0.0 || d4 != 0.0 || j[5].a_prev != 0.0 {
             return None;
         }
         let (sa2, ca2) = j[2].alpha_sin_cos();

@@ -19,9 +19,9 @@
 //! nominal configuration on that boom, goes to a second test: the bounding capsules of the
 //! 4 × 4 solid pairs (`Solid::distance_lower_bound`, each a lower bound on that pair's
 //! signed distance); if every one is at least the larger of the two boom-to-boom margins,
-//! the pair is clear. Only what survives both needs an exact distance
-//! (`ClearanceModel::boom_to_boom`) to decide it. A slack below 0 is only known to be below 0
-//! (`ClearanceModel::boom_to_boom_or_breach`). The transit conflicts ([`super::transits`])
+//! the pair is clear. Only what survives both needs distances to decide it, and only on the
+//! solid pairs whose capsules miss their margin (`ClearanceModel::boom_to_boom_sign_bounded_mm`:
+//! the slack when a pair breaks its margin, else a lower bound ≥ 0). The transit conflicts ([`super::transits`])
 //! take these slacks as a move's ends, where a bound that cleared the pair does as well as
 //! the slack (see there). No conflict can be missed (and
 //! `tests/whatif_plan.rs` compares with a brute force); the what-if also re-measures every

@@ -110,7 +110,8 @@ pub fn transit_conflicts(
                 (Place::Park(l, _), Place::Park(r, _))
                 | (Place::Park(l, _), Place::Stay(_, r, _))
                 | (Place::Stay(_, l, _), Place::Park(r, _)) => {
-                    // A park against a stay or a park: exact, as the timeline measures it.
+                    // A park against a stay or a park: the slack's sign, exactly as the
+                    // timeline decides it.
                     if model.boom_to_boom_sign_mm(l, r) < 0.0 {
                         parks.push(ActivityConflict { left: a, right: b });
                     }
@@ -203,8 +204,9 @@ struct Ctx<'a> {
     /// Hole slacks, or lower bounds on them with their sign ([`HoleConflicts::slack_mm`]).
     hole_slack_mm: &'a [Vec<f64>],
     /// `park_slack_mm[k][h]`: the slack of boom k at its park against the other boom at
-    /// hole h, mm, once measured (NaN until then): a park is the end of two transits and a
-    /// standing configuration twice, so each is needed up to four times.
+    /// hole h, or a lower bound with its sign, mm, once measured (NaN until then): a park is
+    /// the end of two transits and a standing configuration twice, so each is needed up to
+    /// four times.
     park_slack_mm: [RefCell<Vec<f64>>; 2],
 }
 
