@@ -214,6 +214,9 @@ fn bisect(
     // (level, index, pairs still to clear as a bit mask, slots of its two ends): the piece
     // [i, i+1] / 2^level. From the coarse grid's pieces (its solids are computed): coarser
     // ones rarely clear.
+    // Per solid pair, the separating direction its last distance ended on: where the next
+    // one, at a nearby t, starts its GJK.
+    let mut toward = [None; 16];
     let mut stack: Vec<(u32, u64, u16, [usize; 2])> = (0..1u64 << g0)
         .rev()
         .map(|i| (g0, i, first, [i as usize, i as usize + 1]))
@@ -274,7 +277,13 @@ fn bisect(
             for (n, (e, p)) in ends.into_iter().enumerate() {
                 let d = &mut slots[e].exact[bit];
                 if d.is_nan() {
-                    *d = p.solids()[si].signed_distance_upto(o, margin(si, sj) - TOL_MM);
+                    let (v, dir) = p.solids()[si].signed_distance_upto_from(
+                        o,
+                        margin(si, sj) - TOL_MM,
+                        toward[bit],
+                    );
+                    *d = v;
+                    toward[bit] = dir.or(toward[bit]);
                 }
                 if *d - margin(si, sj) < -TOL_MM {
                     return Ok(Bisected::Decided(true));

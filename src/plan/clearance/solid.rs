@@ -12,6 +12,7 @@ use parry3d_f64::math::{Mat3, Pose as ParryPose, Rotation, Vector};
 use parry3d_f64::query::details::{
     contact_support_map_support_map, distance_cuboid_cuboid, distance_support_map_support_map,
 };
+use parry3d_f64::query::gjk::{self, CsoPoint, GJKResult, VoronoiSimplex};
 use parry3d_f64::shape::{Cuboid, Segment};
 
 use super::name::SolidName;
@@ -151,8 +152,61 @@ impl Solid {
     /// lower than the signed distance; the penetration depth (an EPA) is not measured. For
     /// tests that only need to know that the solids are closer than `breach_mm`.
     pub fn signed_distance_upto(&self, other: &Solid, breach_mm: f64) -> f64 {
+        self.signed_distance_upto_from(other, breach_mm, None).0
+    }
+
+    /// [`Self::signed_distance_upto`] with GJK started along `toward` (the separating
+    /// direction of the same pair of solids nearby, from a segment to a box, in the query
+    /// frame), and the separating direction this query ends on (`None` where it ran no GJK
+    /// or the cores overlap). GJK converges from any start to its tolerance, so only the last
+    /// digits can differ from a cold start, far inside the certificates' 1e-3 mm.
+    pub fn signed_distance_upto_from(
+        &self,
+        other: &Solid,
+        breach_mm: f64,
+        toward: Option<Vector>,
+    ) -> (f64, Option<Vector>) {
         let radii = self.radius_mm + other.radius_mm;
-        core_signed_distance(&self.core, &other.core, -radii >= breach_mm) - radii
+        let depth = -radii >= breach_mm;
+        let (d, dir) = match (&self.core, &other.core) {
+            (Core::Segment(s), Core::Cuboid(c, p, _))
+            | (Core::Cuboid(c, p, _), Core::Segment(s)) => {
+                segment_cuboid_from(s, c, p, depth, toward)
+            }
+            (a, b) => (core_signed_distance(a, b, depth), None),
+        };
+        (d - radii, dir)
+    }
+}
+
+/// The segment-box case of [`core_signed_distance`], GJK started along `toward` (else as
+/// parry's `distance_support_map_support_map` starts it), with the separating direction it
+/// ends on.
+fn segment_cuboid_from(
+    s: &Segment,
+    c: &Cuboid,
+    p: &ParryPose,
+    depth: bool,
+    toward: Option<Vector>,
+) -> (f64, Option<Vector>) {
+    let dir = toward.unwrap_or(-p.translation);
+    let eps = parry3d_f64::math::DEFAULT_EPSILON;
+    let start = if dir.length_squared() > eps * eps {
+        dir.normalize()
+    } else {
+        Vector::X
+    };
+    let mut simplex = VoronoiSimplex::new();
+    simplex.reset(CsoPoint::from_shapes(p, s, c, start));
+    let (d, dir) = match gjk::closest_points(p, s, c, f64::MAX, true, &mut simplex) {
+        GJKResult::ClosestPoints(p1, p2, dir) => ((p1 - p2).length(), Some(dir)),
+        _ => (0.0, None),
+    };
+    if d > 0.0 || !depth {
+        (d, dir)
+    } else {
+        let c = contact_support_map_support_map(p, s, c, 0.0).map_or(0.0, |c| c.dist.min(0.0));
+        (c, None)
     }
 }
 

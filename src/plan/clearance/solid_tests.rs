@@ -176,3 +176,30 @@ fn pose_conversion_keeps_the_rotation() {
     let theirs = p.transform_point(vector(&x));
     assert!((ours.coords - Vector3::new(theirs.x, theirs.y, theirs.z)).norm() < 1e-12);
 }
+
+/// A capsule walked past a turned box in small steps, each GJK started from the last one's
+/// separating direction: the same distances as a cold start to well inside the
+/// certificates' 1e-3 mm, and with no start given exactly the cold query.
+#[test]
+fn warm_started_distances_match_the_cold_ones() {
+    let turn = UnitQuaternion::from_euler_angles(0.3, -0.2, 0.7);
+    let pose = Pose::from_parts(Translation3::new(100.0, -50.0, 20.0), turn.into());
+    let feed = Solid::cuboid(N, &pose, Vector3::new(2000.0, 150.0, 125.0));
+    let mut toward = None;
+    let mut warm_runs = 0;
+    for k in 0..400 {
+        let s = f64::from(k) / 400.0;
+        let a = Vector3::new(-2500.0 + 5000.0 * s, 600.0 - 900.0 * s, 300.0);
+        let arm = Solid::capsule(N, a, a + Vector3::new(300.0, 2000.0, -400.0), 80.0);
+        let cold = arm.signed_distance_upto(&feed, 0.0);
+        assert_eq!(cold, arm.signed_distance_upto_from(&feed, 0.0, None).0);
+        let (warm, dir) = arm.signed_distance_upto_from(&feed, 0.0, toward);
+        assert!(
+            (warm - cold).abs() < 1e-6,
+            "step {k}: {warm} against {cold}"
+        );
+        warm_runs += usize::from(toward.is_some());
+        toward = dir.or(toward);
+    }
+    assert!(warm_runs > 300, "{warm_runs}");
+}
