@@ -9,9 +9,7 @@
 
 use nalgebra::Vector3;
 use parry3d_f64::math::{Mat3, Pose as ParryPose, Rotation, Vector};
-use parry3d_f64::query::details::{
-    contact_support_map_support_map, distance_cuboid_cuboid, distance_support_map_support_map,
-};
+use parry3d_f64::query::details::{contact_support_map_support_map, distance_cuboid_cuboid};
 use parry3d_f64::query::gjk::{self, CsoPoint, GJKResult, VoronoiSimplex};
 use parry3d_f64::shape::{Cuboid, Segment};
 
@@ -180,7 +178,8 @@ impl Solid {
 }
 
 /// The segment-box case of [`core_signed_distance`], GJK started along `toward` (else as
-/// parry's `distance_support_map_support_map` starts it), with the separating direction it
+/// parry's `distance_support_map_support_map` starts it: the segment is in query
+/// coordinates, at the identity pose, and the box at `p`), with the separating direction it
 /// ends on.
 fn segment_cuboid_from(
     s: &Segment,
@@ -228,13 +227,7 @@ fn core_signed_distance(a: &Core, b: &Core, depth: bool) -> f64 {
             }
         }
         (Core::Segment(s), Core::Cuboid(c, p, _)) | (Core::Cuboid(c, p, _), Core::Segment(s)) => {
-            // The segment is in query coordinates, i.e. at the identity pose.
-            let d = distance_support_map_support_map(p, s, c);
-            if d > 0.0 || !depth {
-                d
-            } else {
-                contact_support_map_support_map(p, s, c, 0.0).map_or(0.0, |c| c.dist.min(0.0))
-            }
+            segment_cuboid_from(s, c, p, depth, None).0
         }
     }
 }
