@@ -148,6 +148,10 @@ impl Cells for &ConflictTable {
 /// [`Finishable`] computed on demand: a cell's answer is found by a depth-first search
 /// through the same recurrence and kept, so a walk that stays on finishable ground asks for
 /// about as many cells as it takes steps rather than the whole grid.
+///
+/// The search keeps on its stack only cells whose configurations do not clash, each reached
+/// from the one below by an unblocked step. So when it meets a cell known to be finishable,
+/// every cell on the stack is finishable too, and it marks them all at once.
 #[derive(Debug, Clone)]
 pub struct LazyFinishable {
     /// Standing cells per boom (holes + 2).
@@ -156,8 +160,13 @@ pub struct LazyFinishable {
     memo: Vec<u8>,
     /// Whether park cells count.
     pub enforce_parks: bool,
-    stack: Vec<(usize, usize, u8)>,
+    /// The search's path: (ia, ib, steps tried so far).
+    stack: Vec<(u32, u32, u8)>,
 }
+
+const UNSEEN: u8 = 0;
+const YES: u8 = 1;
+const NO: u8 = 2;
 
 impl LazyFinishable {
     /// For chains whose last activities are `last`.
@@ -165,74 +174,84 @@ impl LazyFinishable {
         let n = [last[0] / 2 + 1, last[1] / 2 + 1];
         LazyFinishable {
             n,
-            memo: vec![0; n[0] * n[1]],
+            memo: vec![UNSEEN; n[0] * n[1]],
             enforce_parks,
             // A search goes one step at a time, so it is never deeper than a path.
             stack: Vec::with_capacity(n[0] + n[1]),
         }
     }
 
+    /// The answer for standing cell (ia, ib) where it needs no search, kept: not finishable
+    /// if its configurations clash, finishable if it is the final cell; else unseen.
+    fn standing(&mut self, cells: &mut impl Cells, ia: usize, ib: usize) -> u8 {
+        let [na, nb] = self.n;
+        let v = if cells.clash(2 * ia, 2 * ib, self.enforce_parks) {
+            NO
+        } else if ia + 1 == na && ib + 1 == nb {
+            YES
+        } else {
+            return UNSEEN;
+        };
+        self.memo[ia * nb + ib] = v;
+        v
+    }
+
     /// Whether the round can be finished with the booms standing at activities `cur`
     /// (both even), asking `cells` for what it needs.
     pub fn at(&mut self, cells: &mut impl Cells, cur: [usize; BOOMS]) -> bool {
-        const YES: u8 = 1;
-        const NO: u8 = 2;
         let [na, nb] = self.n;
         let enforce = self.enforce_parks;
-        let root = (cur[0] / 2, cur[1] / 2);
-        if self.memo[root.0 * nb + root.1] != 0 {
-            return self.memo[root.0 * nb + root.1] == YES;
+        let (ra, rb) = (cur[0] / 2, cur[1] / 2);
+        match self.memo[ra * nb + rb] {
+            UNSEEN => {}
+            v => return v == YES,
         }
-        // (ia, ib, next option to try: 0 the cell itself, 1 a left step, 2 a right step).
+        match self.standing(cells, ra, rb) {
+            UNSEEN => {}
+            v => return v == YES,
+        }
         self.stack.clear();
-        self.stack.push((root.0, root.1, 0));
-        while let Some(&(ia, ib, option)) = self.stack.last() {
-            let here = ia * nb + ib;
-            if self.memo[here] != 0 {
+        self.stack.push((ra as u32, rb as u32, 0));
+        while let Some(top) = self.stack.last_mut() {
+            let (ia, ib) = (top.0 as usize, top.1 as usize);
+            let tried = top.2;
+            if tried == 2 {
+                self.memo[ia * nb + ib] = NO;
                 self.stack.pop();
                 continue;
             }
+            top.2 += 1;
+            // First the boom that is behind in its round: paths near the diagonal are the
+            // likely ones, and the walk's own path runs there.
+            let left = (tried == 0) == (ia * nb <= ib * na);
             let (a, b) = (2 * ia, 2 * ib);
-            // Try first the boom that is behind in its round: paths near the diagonal are
-            // the likely ones, and the walk's own path runs there.
-            let left_first = ia * nb <= ib * na;
-            let verdict = match option {
-                0 if cells.clash(a, b, enforce) => Some(NO),
-                0 if ia + 1 == na && ib + 1 == nb => Some(YES),
-                0 => None,
-                1 | 2 => {
-                    let left = (option == 1) == left_first;
-                    let next = if left {
-                        (ia + 1 < na && !cells.clash(a + 1, b, enforce)).then_some((ia + 1, ib))
-                    } else {
-                        (ib + 1 < nb && !cells.clash(a, b + 1, enforce)).then_some((ia, ib + 1))
-                    };
-                    match next.map(|(x, y)| (x, y, self.memo[x * nb + y])) {
-                        Some((_, _, YES)) => Some(YES),
-                        Some((x, y, 0)) => {
-                            self.stack.push((x, y, 0));
-                            continue;
-                        }
-                        // Blocked, or leads nowhere: the other step, or none.
-                        _ if option == 1 => None,
-                        _ => Some(NO),
-                    }
+            let (x, y) = if left {
+                if ia + 1 == na || cells.clash(a + 1, b, enforce) {
+                    continue;
                 }
-                _ => Some(NO),
+                (ia + 1, ib)
+            } else {
+                if ib + 1 == nb || cells.clash(a, b + 1, enforce) {
+                    continue;
+                }
+                (ia, ib + 1)
             };
-            match verdict {
-                Some(v) => {
-                    self.memo[here] = v;
-                    self.stack.pop();
-                }
-                None => {
-                    if let Some(top) = self.stack.last_mut() {
-                        top.2 = option + 1;
+            let v = match self.memo[x * nb + y] {
+                UNSEEN => self.standing(cells, x, y),
+                v => v,
+            };
+            match v {
+                YES => {
+                    for &(pa, pb, _) in &self.stack {
+                        self.memo[pa as usize * nb + pb as usize] = YES;
                     }
+                    self.stack.clear();
                 }
+                NO => {}
+                _ => self.stack.push((x as u32, y as u32, 0)),
             }
         }
-        self.memo[root.0 * nb + root.1] == YES
+        self.memo[ra * nb + rb] == YES
     }
 }
 
