@@ -55,13 +55,29 @@ struct Move {
     rock_clear: bool,
 }
 
-/// What is known of a move against the other boom, kept apart from the bulky [`Move`] so
-/// that the walk's many lookups stay in cache.
+/// What is known of the moves against the other boom, kept apart from the bulky [`Move`]s
+/// in flat tables so that the walk's many lookups stay in cache.
+///
+/// A walk looks a cell up by *codes*: a standing activity's code is its spot, a move's is
+/// its row in `vs_stand` (its id + 1; row 0, all unknown, stands for a move not boxed yet,
+/// which an optimistic table takes as clear). Activities alternate, standing at even
+/// indices and moving at odd ones, so a cell's two indices say which table holds it.
 struct Verdicts {
-    /// Against the other boom standing at each spot: unknown, clear, conflict or pending.
-    vs_stand: Vec<u8>,
-    /// Left moves only: against each right move by id (grown on demand), as `vs_stand`.
-    vs_move: Vec<u8>,
+    /// Per boom, row by move code, column by the other boom's standing spot: unknown, clear,
+    /// conflict or pending.
+    vs_stand: [Vec<u8>; BOOMS],
+    /// Per left move id: against each right move by id (grown on demand), as `vs_stand`.
+    vs_move: Vec<Vec<u8>>,
+}
+
+/// The code of a spot (see [`Verdicts`]).
+fn code(spot: Spot) -> u32 {
+    // Spots and move ids are below the table sizes, which are held in memory.
+    match spot {
+        Spot::Stand(s) => s as u32,
+        Spot::Move(id) => id as u32 + 1,
+        Spot::Unknown => 0,
+    }
 }
 
 /// Move ids by (from spot, to spot), dense: spots are few (holes and the park).
@@ -106,11 +122,13 @@ pub(crate) struct ActivityClearance<'a> {
     /// Left spot × right spot, standing against standing: the least distance less its
     /// margin, mm (infinite where a boom has no configuration).
     stand_slack: Vec<f64>,
+    /// The same cells, [`CLASH`] where the slack is negative, else [`CLEAR`].
+    stand_clash: Vec<u8>,
     /// Move id by (from spot, to spot), per boom.
     ids: [MoveIds; BOOMS],
     moves: [Vec<Move>; BOOMS],
-    /// Per boom, by move id as `moves`.
-    verdicts: [Vec<Verdicts>; BOOMS],
+    /// Verdicts of the moves against the other boom.
+    verdicts: Verdicts,
     /// Move-against-standing pairs settled.
     pub settled: usize,
 }
@@ -178,10 +196,17 @@ impl<'a> ActivityClearance<'a> {
             q,
             poses,
             boxes,
+            stand_clash: stand_slack
+                .iter()
+                .map(|&x| if x < 0.0 { CLASH } else { CLEAR })
+                .collect(),
             stand_slack,
             ids: [MoveIds::new(w), MoveIds::new(w)],
             moves: [Vec::new(), Vec::new()],
-            verdicts: [Vec::new(), Vec::new()],
+            verdicts: Verdicts {
+                vs_stand: [vec![UNKNOWN; w], vec![UNKNOWN; w]],
+                vs_move: Vec::new(),
+            },
             settled: 0,
         })
     }
@@ -255,10 +280,10 @@ impl<'a> ActivityClearance<'a> {
                 swept,
                 rock_clear,
             });
-            self.verdicts[k].push(Verdicts {
-                vs_stand: vec![UNKNOWN; n + 1],
-                vs_move: Vec::new(),
-            });
+            self.verdicts.vs_stand[k].extend(std::iter::repeat_n(UNKNOWN, n + 1));
+            if k == 0 {
+                self.verdicts.vs_move.push(Vec::new());
+            }
         }
         Ok(out)
     }
@@ -268,22 +293,24 @@ impl<'a> ActivityClearance<'a> {
     fn settle(&mut self, spots: &[Vec<Spot>; BOOMS]) -> Result<(), PlanError> {
         let mut todo: [Vec<Vec<usize>>; BOOMS] =
             std::array::from_fn(|k| vec![Vec::new(); self.moves[k].len()]);
+        let w = self.n + 1;
         for k in 0..BOOMS {
             let o = 1 - k;
             for sp in &spots[k] {
                 let Spot::Move(id) = *sp else { continue };
+                let row = &mut self.verdicts.vs_stand[k][(id + 1) * w..(id + 2) * w];
                 for other in &spots[o] {
                     if let Spot::Stand(s) = *other
-                        && self.verdicts[k][id].vs_stand[s] == UNKNOWN
+                        && row[s] == UNKNOWN
                     {
-                        self.verdicts[k][id].vs_stand[s] = PENDING;
+                        row[s] = PENDING;
                         todo[k][id].push(s);
                     }
                 }
             }
         }
         self.settled += todo.iter().flatten().map(Vec::len).sum::<usize>();
-        let (model, step, w) = (self.model, self.step_mm, self.n + 1);
+        let (model, step) = (self.model, self.step_mm);
         let (stand_slack, poses, boxes) = (&self.stand_slack, &self.poses, &self.boxes);
         for k in 0..BOOMS {
             let o = 1 - k;
@@ -297,7 +324,7 @@ impl<'a> ActivityClearance<'a> {
             };
             self.moves[k]
                 .par_iter_mut()
-                .zip(self.verdicts[k].par_iter_mut())
+                .zip(self.verdicts.vs_stand[k][w..].par_chunks_mut(w))
                 .zip(todo[k].par_iter())
                 .filter(|(_, stands)| !stands.is_empty())
                 .try_for_each(|((mv, verdicts), stands)| {
@@ -317,7 +344,7 @@ impl<'a> ActivityClearance<'a> {
                             other,
                             other_boxes,
                         )?;
-                        verdicts.vs_stand[s] = if clash { CLASH } else { CLEAR };
+                        verdicts[s] = if clash { CLASH } else { CLEAR };
                     }
                     Ok(())
                 })?;
@@ -357,12 +384,12 @@ impl<'a> ActivityClearance<'a> {
         for sp in &spots[0] {
             let Spot::Move(a) = *sp else { continue };
             let mv = &left_moves[a];
-            let verdicts = &mut self.verdicts[0][a];
+            let verdicts = &mut self.verdicts.vs_move[a];
             for &b in &right {
-                if verdicts.vs_move.len() <= b {
-                    verdicts.vs_move.resize(b + 1, UNKNOWN);
+                if verdicts.len() <= b {
+                    verdicts.resize(b + 1, UNKNOWN);
                 }
-                if verdicts.vs_move[b] != UNKNOWN {
+                if verdicts[b] != UNKNOWN {
                     continue;
                 }
                 let clash = match (mv.swept.fine_boxes(), right_moves[b].swept.fine_boxes()) {
@@ -370,7 +397,7 @@ impl<'a> ActivityClearance<'a> {
                     // Every move is boxed when it is first seen; this only guards that.
                     _ => true,
                 };
-                verdicts.vs_move[b] = if clash { CLASH } else { CLEAR };
+                verdicts[b] = if clash { CLASH } else { CLEAR };
             }
         }
     }
@@ -378,14 +405,29 @@ impl<'a> ActivityClearance<'a> {
     /// Whether spots `left` and `right` conflict, from what is known (unknown counts as
     /// clear): what [`Self::fill_row`] writes for one cell.
     fn known_clash(&self, left: Spot, right: Spot) -> bool {
-        let w = self.n + 1;
-        match (left, right) {
-            (Spot::Stand(l), Spot::Stand(r)) => self.stand_slack[l * w + r] < 0.0,
-            (Spot::Unknown, _) | (_, Spot::Unknown) => false,
-            (Spot::Move(id), Spot::Stand(r)) => self.verdicts[0][id].vs_stand[r] == CLASH,
-            (Spot::Stand(l), Spot::Move(id)) => self.verdicts[1][id].vs_stand[l] == CLASH,
-            (Spot::Move(a), Spot::Move(b)) => self.verdicts[0][a].vs_move.get(b) == Some(&CLASH),
-        }
+        let moving = |s: Spot| !matches!(s, Spot::Stand(_));
+        self.clash_by_code(moving(left), code(left), moving(right), code(right))
+    }
+
+    /// [`Self::known_clash`] by the two activities' codes, and whether each is a move.
+    #[inline]
+    fn clash_by_code(&self, left_moves: bool, x: u32, right_moves: bool, y: u32) -> bool {
+        let (x, y, w) = (x as usize, y as usize, self.n + 1);
+        let cell = match (left_moves, right_moves) {
+            (false, false) => self.stand_clash[x * w + y],
+            (true, false) => self.verdicts.vs_stand[0][x * w + y],
+            (false, true) => self.verdicts.vs_stand[1][y * w + x],
+            (true, true) => {
+                if x == 0 || y == 0 {
+                    return false;
+                }
+                self.verdicts.vs_move[x - 1]
+                    .get(y - 1)
+                    .copied()
+                    .unwrap_or(UNKNOWN)
+            }
+        };
+        cell == CLASH
     }
 
     /// `walk` run on a [`View`] of the chains' spots (settled first when `exact`), with the
@@ -400,9 +442,10 @@ impl<'a> ActivityClearance<'a> {
     ) -> Result<R, PlanError> {
         let spots = self.chain_spots(orders, chains, exact)?;
         let bad_moves = self.bad_moves(orders);
+        let codes = [0, 1].map(|k| spots[k].iter().map(|&sp| code(sp)).collect());
         let mut view = View {
             oracle: self,
-            spots: &spots,
+            codes,
             last: [chains[0].activities() - 1, chains[1].activities() - 1],
         };
         Ok(walk(&mut view, bad_moves))
@@ -484,17 +527,19 @@ impl ChainConflicts for ActivityClearance<'_> {
 /// One candidate's progress grid, cell by cell from the cache.
 struct View<'v, 'a> {
     oracle: &'v ActivityClearance<'a>,
-    spots: &'v [Vec<Spot>; BOOMS],
+    /// The code of every activity of each chain (see [`Verdicts`]).
+    codes: [Vec<u32>; BOOMS],
     /// Each chain's last activity (a park, as the first).
     last: [usize; BOOMS],
 }
 
 impl Cells for View<'_, '_> {
+    #[inline]
     fn clash(&mut self, a: usize, b: usize, enforce_parks: bool) -> bool {
-        let park = a == 0 || b == 0 || a == self.last[0] || b == self.last[1];
-        if park && !enforce_parks {
+        if !enforce_parks && (a == 0 || b == 0 || a == self.last[0] || b == self.last[1]) {
             return false;
         }
-        self.oracle.known_clash(self.spots[0][a], self.spots[1][b])
+        let (x, y) = (self.codes[0][a], self.codes[1][b]);
+        self.oracle.clash_by_code(a % 2 == 1, x, b % 2 == 1, y)
     }
 }
