@@ -65,9 +65,10 @@ pub enum WalkEnd {
     Stopped,
 }
 
-/// [`walk_cells`], asking `stop` after every step with a lower bound on when each boom will
-/// end its last hole (its current activity's start, plus the drilling and moves still ahead
-/// of it without waits: the walk only adds waits), and stopping when it says so.
+/// [`walk_cells`], asking `stop` before the first step and after every step with a lower
+/// bound on when each boom will end its last hole (its current activity's start, plus the
+/// drilling and moves still ahead of it without waits: the walk only adds waits), and
+/// stopping when it says so.
 pub fn walk_cells_until<C: Cells>(
     chains: &[BoomChain; BOOMS],
     cells: &mut C,
@@ -96,6 +97,10 @@ pub fn walk_cells_until<C: Cells>(
             cells.clash(y, x, enforce_parks)
         }
     };
+    // A walk that cannot win even without waits need not look for a way to finish.
+    if stop(std::array::from_fn(|k| rest[k][0])) {
+        return WalkEnd::Stopped;
+    }
     if !finishable.at(cells, cur) {
         return WalkEnd::Unfinishable;
     }
