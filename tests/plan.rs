@@ -337,3 +337,60 @@ fn plan_with_a_missing_pattern_is_bad_input() {
     let out = jumbo(&["plan", "--pattern", "/nonexistent.ron"]);
     assert_eq!(out.status.code(), Some(2));
 }
+
+/// The paper's rig file with `planning` set to `planning`.
+fn rig_with_planning(dir: &tempfile::TempDir, name: &str, planning: &str) -> String {
+    let rig = include_str!("../examples/paper/rig.ron");
+    let end = rig.trim_end().rfind(')').unwrap();
+    let path = dir.path().join(name);
+    std::fs::write(
+        &path,
+        format!("{}    planning: {planning},\n)\n", &rig[..end]),
+    )
+    .unwrap();
+    path.display().to_string()
+}
+
+/// Plans `pattern` with `rig` into `dir`; returns the plan file and the report's line on the
+/// order search (its candidates, screenings, exact timings and acceptances).
+fn plan_and_search(
+    dir: &tempfile::TempDir,
+    rig: &str,
+    pattern: &str,
+    name: &str,
+) -> (String, String) {
+    let path = dir.path().join(name).display().to_string();
+    let out = jumbo(&["plan", "--rig", rig, "--pattern", pattern, "-o", &path]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let report = String::from_utf8_lossy(&out.stdout).into_owned();
+    let search = report
+        .lines()
+        .find(|l| l.trim_start().starts_with("orders:"))
+        .unwrap_or_else(|| panic!("no search line in\n{report}"))
+        .to_string();
+    (std::fs::read_to_string(&path).unwrap(), search)
+}
+
+#[test]
+fn the_timeline_search_takes_the_same_path_without_reusing_the_incumbents_grid() {
+    // Candidates take finishability in the corner they share with the incumbent from the
+    // incumbent's grid; with that off, every search must go the same way, candidate for
+    // candidate, to the same plan.
+    let dir = tempfile::tempdir().unwrap();
+    let reuse = rig_with_planning(&dir, "reuse.ron", "(search: (timeline_reuse: true))");
+    let fresh = rig_with_planning(&dir, "fresh.ron", "(search: (timeline_reuse: false))");
+    for pattern in [
+        "patterns/paper-roadway-burn.ron",
+        "patterns/paper-roadway-v.ron",
+        "patterns/large-arch-burn.ron",
+    ] {
+        let (file_a, search_a) = plan_and_search(&dir, &reuse, pattern, "a.ron");
+        let (file_b, search_b) = plan_and_search(&dir, &fresh, pattern, "b.ron");
+        assert_eq!(search_a, search_b, "{pattern}");
+        assert!(file_a == file_b, "{pattern}: the plan files differ");
+    }
+}

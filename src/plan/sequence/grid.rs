@@ -133,6 +133,14 @@ pub trait Cells {
     /// Whether left activity `a` and right activity `b` may not overlap; a cell where either
     /// is a park counts only when `enforce_parks`.
     fn clash(&mut self, a: usize, b: usize, enforce_parks: bool) -> bool;
+
+    /// Whether the round can be finished from standing cell (ia, ib) (the booms at
+    /// activities 2ia and 2ib), with parks counting when `enforce_parks`, if the grid knows
+    /// it without a search (say, from another grid that shares that corner of this one);
+    /// [`LazyFinishable`] then takes it as the answer. By default it does not.
+    fn known_finishable(&mut self, _ia: usize, _ib: usize, _enforce_parks: bool) -> Option<bool> {
+        None
+    }
 }
 
 impl Cells for &ConflictTable {
@@ -181,11 +189,14 @@ impl LazyFinishable {
         }
     }
 
-    /// The answer for standing cell (ia, ib) where it needs no search, kept: not finishable
-    /// if its configurations clash, finishable if it is the final cell; else unseen.
+    /// The answer for standing cell (ia, ib) where it needs no search, kept: what `cells`
+    /// knows; else not finishable if its configurations clash, finishable if it is the
+    /// final cell; else unseen.
     fn standing(&mut self, cells: &mut impl Cells, ia: usize, ib: usize) -> u8 {
         let [na, nb] = self.n;
-        let v = if cells.clash(2 * ia, 2 * ib, self.enforce_parks) {
+        let v = if let Some(known) = cells.known_finishable(ia, ib, self.enforce_parks) {
+            if known { YES } else { NO }
+        } else if cells.clash(2 * ia, 2 * ib, self.enforce_parks) {
             NO
         } else if ia + 1 == na && ib + 1 == nb {
             YES
@@ -343,6 +354,61 @@ mod tests {
                     proptest::prop_assert_eq!(lazy.at(&mut &t, [a, b]), eager.at([a, b]));
                     let (ra, rb) = (last[0] - a, last[1] - b);
                     proptest::prop_assert_eq!(backwards.at(&mut &t, [ra, rb]), eager.at([ra, rb]));
+                }
+            }
+        }
+    }
+
+    /// A table that knows the finishability of its corner from `from` on (standing cells),
+    /// from `corner`: the backward pass's answers, or their negation when `lie`.
+    struct Cornered<'t> {
+        table: &'t ConflictTable,
+        corner: &'t Finishable,
+        from: [usize; BOOMS],
+        lie: bool,
+    }
+
+    impl Cells for Cornered<'_> {
+        fn clash(&mut self, a: usize, b: usize, enforce_parks: bool) -> bool {
+            Cells::clash(&mut self.table, a, b, enforce_parks)
+        }
+
+        fn known_finishable(&mut self, ia: usize, ib: usize, _: bool) -> Option<bool> {
+            (ia >= self.from[0] && ib >= self.from[1])
+                .then(|| self.corner.at([2 * ia, 2 * ib]) != self.lie)
+        }
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn lazy_finishable_takes_what_the_grid_knows(
+            holes in (0usize..6, 0usize..6),
+            density in 0.0f64..0.6,
+            seed in 0u64..u64::MAX,
+            from in (0usize..8, 0usize..8),
+        ) {
+            let chains = [chain(holes.0), chain(holes.1)];
+            let t = ConflictTable::from_fn(&chains, |a, b| {
+                let h = (seed ^ ((a as u64) << 32 | b as u64)).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+                ((h >> 11) as f64 / (1u64 << 53) as f64) < density
+            });
+            let last = [chains[0].activities() - 1, chains[1].activities() - 1];
+            let eager = Finishable::new(&t, last);
+            let from = [from.0, from.1];
+            for lie in [false, true] {
+                let mut cells = Cornered { table: &t, corner: &eager, from, lie };
+                let mut lazy = LazyFinishable::new(last, true);
+                for a in (0..=last[0]).step_by(2) {
+                    for b in (0..=last[1]).step_by(2) {
+                        let got = lazy.at(&mut cells, [a, b]);
+                        if a / 2 >= from[0] && b / 2 >= from[1] {
+                            // The corner's answer is taken, true or not.
+                            proptest::prop_assert_eq!(got, eager.at([a, b]) != lie);
+                        } else if !lie {
+                            // A true corner changes no answer.
+                            proptest::prop_assert_eq!(got, eager.at([a, b]));
+                        }
+                    }
                 }
             }
         }

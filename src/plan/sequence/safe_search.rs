@@ -67,6 +67,17 @@ pub trait ChainConflicts {
     /// [`Self::cost`] are counted.
     fn bad_moves(&self, orders: &[Vec<usize>; BOOMS]) -> usize;
 
+    /// The search's incumbent is now `orders` (with `chains`), timed exactly: an
+    /// implementation may keep what it knows of its grid for the candidates to come, which
+    /// share most of it. By default nothing is kept.
+    fn incumbent(
+        &mut self,
+        _orders: &[Vec<usize>; BOOMS],
+        _chains: &[BoomChain; BOOMS],
+    ) -> Result<(), Self::Error> {
+        Ok(())
+    }
+
     /// The walk's cost of `chains` (the chains of `orders`), bad moves included, with
     /// [`Self::table`]'s meaning of `exact`. By default from the whole table; an
     /// implementation may answer the cells the walk asks for on demand instead, with the
@@ -352,7 +363,9 @@ pub fn improve_safe<C: ChainConflicts>(
                 exact: bool| { conflicts.cost(o, chains, exact) };
     stats.evaluations += 1;
     stats.cells += cells(orders);
-    let mut best = eval(conflicts, orders, &chains_of(p, orders), true)?;
+    let start = chains_of(p, orders);
+    let mut best = eval(conflicts, orders, &start, true)?;
+    conflicts.incumbent(orders, &start)?;
     let near = near_lists(p, limits.neighbours);
     loop {
         stats.passes += 1;
@@ -379,6 +392,7 @@ pub fn improve_safe<C: ChainConflicts>(
                 stats.cells += cells(&cand);
                 let c = eval(conflicts, &cand, &chains, true)?;
                 if c.better_than(&best) {
+                    conflicts.incumbent(&cand, &chains)?;
                     best = c;
                     *orders = cand;
                     stats.accepted += 1;

@@ -47,6 +47,11 @@ pub struct SearchSettings {
     /// Progress-grid cells the safe-timeline search may time, summed over its candidates
     /// (a round of m and m' holes costs (2m + 3)(2m' + 3) per candidate). Default 60 000 000.
     pub timeline_cells: u64,
+    /// Whether the safe-timeline search's candidates take whether their round can still be
+    /// finished, in the corner of the progress grid they share with the incumbent, from the
+    /// incumbent's grid (the same answers, found once). Default true; false only to check
+    /// that it changes nothing.
+    pub timeline_reuse: bool,
 }
 
 impl Default for SearchSettings {
@@ -61,6 +66,7 @@ impl Default for SearchSettings {
             lp_check: true,
             timeline_evaluations: 30_000,
             timeline_cells: 60_000_000,
+            timeline_reuse: true,
         }
     }
 }

@@ -142,6 +142,8 @@ pub(crate) fn safe_timeline(
         )
     };
     let (mut oracle, mut other_oracle) = (oracle()?, oracle()?);
+    oracle.reuse_incumbent = req.settings.search.timeline_reuse;
+    other_oracle.reuse_incumbent = req.settings.search.timeline_reuse;
     // Two starts: the drilling-only search's orders, and list scheduling that keeps each
     // boom's next hole clear of where the other stands. Each is searched with the full
     // limits and its own cache, both at once (each search is deterministic, so the result

@@ -29,7 +29,7 @@ use super::super::clearance::{self, BoomBoxes, ClearanceModel, PosedBoom, SweptM
 use super::super::pairs::Posed;
 use super::super::pipeline::PlanError;
 use super::super::sequence::events::{Activity, BoomChain};
-use super::super::sequence::grid::{Cells, ConflictTable};
+use super::super::sequence::grid::{Cells, ConflictTable, LazyFinishable};
 use super::super::sequence::model::BOOMS;
 use super::super::sequence::safe_search::{ChainConflicts, SafeCost, walk_beats, walk_cost_cells};
 use super::super::targets::Target;
@@ -110,6 +110,58 @@ impl MoveIds {
     }
 }
 
+/// The search's incumbent, for its candidates: they share a corner of its progress grid.
+///
+/// A candidate's orders end, on each boom, with the same holes as the incumbent's (at least
+/// the final park). From the first stay of that common tail on, both booms' activities are
+/// the incumbent's, so the cells of the corner where both booms are in their tails are the
+/// incumbent's cells, all settled when it was timed exactly. So is every cell a walk from
+/// there can reach, and whether the round can be finished from such a cell is the
+/// incumbent's answer: found once, lazily, for all the candidates that meet it.
+struct Incumbent {
+    orders: [Vec<usize>; BOOMS],
+    codes: [Vec<u32>; BOOMS],
+    last: [usize; BOOMS],
+    /// Finishability of its grid without parks counting and with (by `enforce as usize`).
+    finish: [LazyFinishable; 2],
+}
+
+impl Incumbent {
+    /// Where the corner it shares with `orders` starts, as standing cells of `orders`'
+    /// grid and of its own (a boom's standing cell i + 1 is its stay i; 0 and holes + 1 are
+    /// its parks); `None` if a boom has no holes in either (a lone park is not a final
+    /// park).
+    fn corner(&self, orders: &[Vec<usize>; BOOMS]) -> Option<[[usize; BOOMS]; 2]> {
+        let mut from = [[0; BOOMS]; 2];
+        for k in 0..BOOMS {
+            let (cand, own) = (&orders[k], &self.orders[k]);
+            if cand.is_empty() || own.is_empty() {
+                return None;
+            }
+            let tail = cand
+                .iter()
+                .rev()
+                .zip(own.iter().rev())
+                .take_while(|(a, b)| a == b)
+                .count();
+            // The whole chain is shared only when the orders are the same; else from the
+            // tail's first stay (the move into it may differ), or the final park.
+            if tail < cand.len() || tail < own.len() {
+                from[0][k] = cand.len() - tail + 1;
+                from[1][k] = own.len() - tail + 1;
+            }
+        }
+        Some(from)
+    }
+}
+
+/// A candidate's view of the incumbent's corner.
+struct Corner<'v> {
+    incumbent: &'v mut Incumbent,
+    /// Where the corner starts in the candidate's grid and in the incumbent's.
+    from: [[usize; BOOMS]; 2],
+}
+
 /// The cached conflicts of one plan.
 pub(crate) struct ActivityClearance<'a> {
     model: &'a ClearanceModel,
@@ -131,6 +183,11 @@ pub(crate) struct ActivityClearance<'a> {
     verdicts: Verdicts,
     /// Move-against-standing pairs settled.
     pub settled: usize,
+    /// The search's incumbent, when [`Self::reuse_incumbent`].
+    incumbent: Option<Incumbent>,
+    /// Whether candidates take the finishability of the corner they share with the
+    /// incumbent from the incumbent (the same answers, for less work).
+    pub reuse_incumbent: bool,
 }
 
 const UNKNOWN: u8 = 0;
@@ -208,6 +265,8 @@ impl<'a> ActivityClearance<'a> {
                 vs_move: Vec::new(),
             },
             settled: 0,
+            incumbent: None,
+            reuse_incumbent: true,
         })
     }
 
@@ -442,13 +501,21 @@ impl<'a> ActivityClearance<'a> {
     ) -> Result<R, PlanError> {
         let spots = self.chain_spots(orders, chains, exact)?;
         let bad_moves = self.bad_moves(orders);
-        let codes = [0, 1].map(|k| spots[k].iter().map(|&sp| code(sp)).collect());
+        let codes = spots.map(|sp| sp.into_iter().map(code).collect());
+        let mut incumbent = self.incumbent.take();
+        let corner = incumbent.as_mut().and_then(|incumbent| {
+            let from = incumbent.corner(orders)?;
+            Some(Corner { incumbent, from })
+        });
         let mut view = View {
             oracle: self,
-            codes,
+            codes: &codes,
             last: [chains[0].activities() - 1, chains[1].activities() - 1],
+            corner,
         };
-        Ok(walk(&mut view, bad_moves))
+        let out = walk(&mut view, bad_moves);
+        self.incumbent = incumbent;
+        Ok(out)
     }
 
     /// Row `left` of a table against the right chain's spots `right`: 1 where they conflict.
@@ -504,6 +571,29 @@ impl ChainConflicts for ActivityClearance<'_> {
         })
     }
 
+    /// Keeps `orders`' codes and a fresh finishability search of its grid for the candidates
+    /// to come, when [`ActivityClearance::reuse_incumbent`].
+    fn incumbent(
+        &mut self,
+        orders: &[Vec<usize>; BOOMS],
+        chains: &[BoomChain; BOOMS],
+    ) -> Result<(), PlanError> {
+        self.incumbent = None;
+        if !self.reuse_incumbent {
+            return Ok(());
+        }
+        // Timed exactly already, so nothing is left to settle.
+        let spots = self.chain_spots(orders, chains, true)?;
+        let last = [chains[0].activities() - 1, chains[1].activities() - 1];
+        self.incumbent = Some(Incumbent {
+            orders: orders.clone(),
+            codes: spots.map(|sp| sp.into_iter().map(code).collect()),
+            last,
+            finish: [false, true].map(|enforce| LazyFinishable::new(last, enforce)),
+        });
+        Ok(())
+    }
+
     fn bad_moves(&self, orders: &[Vec<usize>; BOOMS]) -> usize {
         let n = self.n;
         (0..BOOMS)
@@ -528,9 +618,11 @@ impl ChainConflicts for ActivityClearance<'_> {
 struct View<'v, 'a> {
     oracle: &'v ActivityClearance<'a>,
     /// The code of every activity of each chain (see [`Verdicts`]).
-    codes: [Vec<u32>; BOOMS],
+    codes: &'v [Vec<u32>; BOOMS],
     /// Each chain's last activity (a park, as the first).
     last: [usize; BOOMS],
+    /// The corner shared with the search's incumbent, if known.
+    corner: Option<Corner<'v>>,
 }
 
 impl Cells for View<'_, '_> {
@@ -541,5 +633,28 @@ impl Cells for View<'_, '_> {
         }
         let (x, y) = (self.codes[0][a], self.codes[1][b]);
         self.oracle.clash_by_code(a % 2 == 1, x, b % 2 == 1, y)
+    }
+
+    /// In the corner shared with the incumbent, the incumbent's answer.
+    fn known_finishable(&mut self, ia: usize, ib: usize, enforce_parks: bool) -> Option<bool> {
+        let corner = self.corner.as_mut()?;
+        let [cand, own] = corner.from;
+        if ia < cand[0] || ib < cand[1] {
+            return None;
+        }
+        let Incumbent {
+            codes,
+            last,
+            finish,
+            ..
+        } = &mut *corner.incumbent;
+        let mut cells = View {
+            oracle: self.oracle,
+            codes,
+            last: *last,
+            corner: None,
+        };
+        let at = [2 * (ia - cand[0] + own[0]), 2 * (ib - cand[1] + own[1])];
+        Some(finish[usize::from(enforce_parks)].at(&mut cells, at))
     }
 }
