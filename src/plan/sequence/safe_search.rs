@@ -407,6 +407,17 @@ pub fn improve_safe<C: ChainConflicts>(
     }
 }
 
+/// A hash of `orders` (FNV-1a over the holes, each boom's ended by a marker).
+fn orders_hash(orders: &[Vec<usize>; BOOMS]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for order in orders {
+        for &x in order.iter().chain(std::iter::once(&usize::MAX)) {
+            h = (h ^ x as u64).wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+    h
+}
+
 /// Where hole `h` is: (boom, position), if scheduled.
 fn locate(orders: &[Vec<usize>; BOOMS], h: usize) -> Option<(usize, usize)> {
     (0..BOOMS).find_map(|k| orders[k].iter().position(|&x| x == h).map(|i| (k, i)))
@@ -424,8 +435,13 @@ fn candidates(
         return Vec::new();
     };
     let mut out: Vec<[Vec<usize>; BOOMS]> = Vec::new();
-    let push = |c: [Vec<usize>; BOOMS], out: &mut Vec<[Vec<usize>; BOOMS]>| {
-        if c != *orders && !out.contains(&c) {
+    // Each candidate's hash, so that a duplicate is looked for among the equal hashes only.
+    let mut hashes: Vec<u64> = Vec::new();
+    let mut push = |c: [Vec<usize>; BOOMS], out: &mut Vec<[Vec<usize>; BOOMS]>| {
+        let h = orders_hash(&c);
+        let seen = hashes.iter().zip(out.iter()).any(|(&g, o)| g == h && *o == c);
+        if c != *orders && !seen {
+            hashes.push(h);
             out.push(c);
         }
     };
