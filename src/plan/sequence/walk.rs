@@ -105,7 +105,8 @@ pub fn walk_cells_until<C: Cells>(
         return WalkEnd::Unfinishable;
     }
     while cur[0] < last[0] || cur[1] < last[1] {
-        let mut best: Option<(f64, usize)> = None;
+        // Each boom's unblocked step and when it could start.
+        let mut steps: [Option<(f64, usize)>; BOOMS] = [None; BOOMS];
         for k in 0..BOOMS {
             let j = cur[k];
             if j == last[k] {
@@ -114,11 +115,6 @@ pub fn walk_cells_until<C: Cells>(
             let o = 1 - k;
             let (tr, st) = (j + 1, j + 2);
             if clash(cells, k, tr, cur[o]) || clash(cells, k, st, cur[o]) {
-                continue;
-            }
-            let mut next = cur;
-            next[k] = st;
-            if !finishable.at(cells, next) {
                 continue;
             }
             let chain = &chains[k];
@@ -143,10 +139,20 @@ pub fn walk_cells_until<C: Cells>(
                     t = t.max(end - m);
                 }
             }
-            if best.is_none_or(|(bt, _)| t < bt) {
-                best = Some((t, k));
-            }
+            steps[k] = Some((t, k));
         }
+        // The earliest step into a finishable state goes, the left on a tie: the later one's
+        // state is looked at only if the earlier one's cannot be finished.
+        if let [Some((t0, _)), Some((t1, _))] = steps
+            && t1 < t0
+        {
+            steps.swap(0, 1);
+        }
+        let best = steps.into_iter().flatten().find(|&(_, k)| {
+            let mut next = cur;
+            next[k] += 2;
+            finishable.at(cells, next)
+        });
         // A finishable state always has a step into one; this only guards the invariant.
         let Some((t, k)) = best else {
             return WalkEnd::Unfinishable;
