@@ -207,6 +207,15 @@ impl LazyFinishable {
         v
     }
 
+    /// Whether the round can be finished from activities `cur` (both even), if already
+    /// found; no search.
+    pub fn known(&self, cur: [usize; BOOMS]) -> Option<bool> {
+        match self.memo[(cur[0] / 2) * self.n[1] + cur[1] / 2] {
+            UNSEEN => None,
+            v => Some(v == YES),
+        }
+    }
+
     /// Whether the round can be finished with the booms standing at activities `cur`
     /// (both even), asking `cells` for what it needs.
     pub fn at(&mut self, cells: &mut impl Cells, cur: [usize; BOOMS]) -> bool {

@@ -439,7 +439,10 @@ fn candidates(
     let mut hashes: Vec<u64> = Vec::new();
     let mut push = |c: [Vec<usize>; BOOMS], out: &mut Vec<[Vec<usize>; BOOMS]>| {
         let h = orders_hash(&c);
-        let seen = hashes.iter().zip(out.iter()).any(|(&g, o)| g == h && *o == c);
+        let seen = hashes
+            .iter()
+            .zip(out.iter())
+            .any(|(&g, o)| g == h && *o == c);
         if c != *orders && !seen {
             hashes.push(h);
             out.push(c);

@@ -117,6 +117,12 @@ pub fn walk_cells_until<C: Cells>(
             if clash(cells, k, tr, cur[o]) || clash(cells, k, st, cur[o]) {
                 continue;
             }
+            // A state already known to be a dead end need not be timed.
+            let mut next = cur;
+            next[k] = st;
+            if finishable.known(next) == Some(false) {
+                continue;
+            }
             let chain = &chains[k];
             let drill = if j == 0 {
                 0.0
