@@ -338,36 +338,6 @@ mod tests {
         assert!(Finishable::new(&lax, [6, 6]).at([6, 2]));
     }
 
-    proptest::proptest! {
-        #[test]
-        fn lazy_finishable_agrees_with_the_backward_pass(
-            holes in (0usize..6, 0usize..6),
-            density in 0.0f64..0.6,
-            seed in 0u64..u64::MAX,
-            enforce in proptest::bool::ANY,
-        ) {
-            let chains = [chain(holes.0), chain(holes.1)];
-            // A cheap deterministic hash of the cell decides whether it clashes.
-            let mut t = ConflictTable::from_fn(&chains, |a, b| {
-                let h = (seed ^ ((a as u64) << 32 | b as u64)).wrapping_mul(0x9e37_79b9_7f4a_7c15);
-                ((h >> 11) as f64 / (1u64 << 53) as f64) < density
-            });
-            t.enforce_parks = enforce;
-            let last = [chains[0].activities() - 1, chains[1].activities() - 1];
-            let eager = Finishable::new(&t, last);
-            // Asked in both orders, so that answers come from the memo and from searches.
-            let (mut lazy, mut backwards) =
-                (LazyFinishable::new(last, enforce), LazyFinishable::new(last, enforce));
-            for a in (0..=last[0]).step_by(2) {
-                for b in (0..=last[1]).step_by(2) {
-                    proptest::prop_assert_eq!(lazy.at(&mut &t, [a, b]), eager.at([a, b]));
-                    let (ra, rb) = (last[0] - a, last[1] - b);
-                    proptest::prop_assert_eq!(backwards.at(&mut &t, [ra, rb]), eager.at([ra, rb]));
-                }
-            }
-        }
-    }
-
     /// A table that knows the finishability of its corner from `from` on (standing cells),
     /// from `corner`: the backward pass's answers, or their negation when `lie`.
     struct Cornered<'t> {
@@ -390,31 +360,44 @@ mod tests {
 
     proptest::proptest! {
         #[test]
-        fn lazy_finishable_takes_what_the_grid_knows(
+        fn lazy_finishable_agrees_with_the_backward_pass_and_takes_what_the_grid_knows(
             holes in (0usize..6, 0usize..6),
             density in 0.0f64..0.6,
             seed in 0u64..u64::MAX,
+            enforce in proptest::bool::ANY,
             from in (0usize..8, 0usize..8),
         ) {
             let chains = [chain(holes.0), chain(holes.1)];
-            let t = ConflictTable::from_fn(&chains, |a, b| {
+            // A cheap deterministic hash of the cell decides whether it clashes.
+            let mut t = ConflictTable::from_fn(&chains, |a, b| {
                 let h = (seed ^ ((a as u64) << 32 | b as u64)).wrapping_mul(0x9e37_79b9_7f4a_7c15);
                 ((h >> 11) as f64 / (1u64 << 53) as f64) < density
             });
+            t.enforce_parks = enforce;
             let last = [chains[0].activities() - 1, chains[1].activities() - 1];
             let eager = Finishable::new(&t, last);
+            // Asked in both orders, so that answers come from the memo and from searches.
+            let (mut lazy, mut backwards) =
+                (LazyFinishable::new(last, enforce), LazyFinishable::new(last, enforce));
+            for a in (0..=last[0]).step_by(2) {
+                for b in (0..=last[1]).step_by(2) {
+                    proptest::prop_assert_eq!(lazy.at(&mut &t, [a, b]), eager.at([a, b]));
+                    let (ra, rb) = (last[0] - a, last[1] - b);
+                    proptest::prop_assert_eq!(backwards.at(&mut &t, [ra, rb]), eager.at([ra, rb]));
+                }
+            }
+            // A grid that knows its corner from `from` on: its answers are taken there, true
+            // or not, and a true corner changes no answer elsewhere.
             let from = [from.0, from.1];
             for lie in [false, true] {
                 let mut cells = Cornered { table: &t, corner: &eager, from, lie };
-                let mut lazy = LazyFinishable::new(last, true);
+                let mut lazy = LazyFinishable::new(last, enforce);
                 for a in (0..=last[0]).step_by(2) {
                     for b in (0..=last[1]).step_by(2) {
                         let got = lazy.at(&mut cells, [a, b]);
                         if a / 2 >= from[0] && b / 2 >= from[1] {
-                            // The corner's answer is taken, true or not.
                             proptest::prop_assert_eq!(got, eager.at([a, b]) != lie);
                         } else if !lie {
-                            // A true corner changes no answer.
                             proptest::prop_assert_eq!(got, eager.at([a, b]));
                         }
                     }
