@@ -92,7 +92,7 @@ pub(super) struct Corner<'v> {
 /// One candidate's progress grid, cell by cell from the cache.
 pub(super) struct View<'v, 'a> {
     pub(super) oracle: &'v ActivityClearance<'a>,
-    /// The code of every activity of each chain (see [`Verdicts`]).
+    /// The code of every activity of each chain (see [`super::Verdicts`]).
     pub(super) codes: &'v [Vec<u32>; BOOMS],
     /// Each chain's last activity (a park, as the first).
     pub(super) last: [usize; BOOMS],
