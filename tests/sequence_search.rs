@@ -3,9 +3,9 @@
 //! orientation search matches brute force, and the bound is a bound.
 
 use jumbo::plan::sequence::decode::Decoder;
-use jumbo::plan::sequence::longest_path::{Timing, longest_path};
+use jumbo::plan::sequence::longest_path::{Timing, longest_path, longest_path_active};
 use jumbo::plan::sequence::model::Problem;
-use jumbo::plan::sequence::order::placement;
+use jumbo::plan::sequence::order::{active_conflicts, placement};
 use jumbo::plan::sequence::{
     Instance, Outcome, Schedule, SearchSettings, Sequence, SyntheticSpec, evaluate, solve,
     synthetic,
@@ -161,6 +161,32 @@ fn decoder_times_equal_the_longest_path_of_its_orientation() {
             );
         }
     }
+}
+
+#[test]
+fn the_longest_path_over_the_active_conflicts_is_the_longest_path() {
+    // Random orientations of every conflict, cycles included: the same times, or the same
+    // cycle.
+    let mut cycles = 0;
+    for seed in 0..40u64 {
+        let inst = synthetic(&spec(30, 500 + seed, 0.5, 0.1));
+        let p = Problem::new(&inst).unwrap();
+        let orders = jumbo::plan::sequence::construct::greedy(&p);
+        let at = placement(&p, &orders).unwrap();
+        let active = active_conflicts(&p, &at);
+        let left_first: Vec<bool> = (0..inst.conflicts.len())
+            .map(|c| (c as u64 * 0x9e37_79b9 + seed).count_ones() % 2 == 0)
+            .collect();
+        let all = longest_path(&p, &orders, &at, &left_first);
+        cycles += usize::from(matches!(all, Timing::Cycle(_)));
+        // Unscheduled holes start at NaN, so compare what is printed.
+        let ours = longest_path_active(&p, &orders, &at, &active, &left_first);
+        assert_eq!(format!("{ours:?}"), format!("{all:?}"), "seed {seed}");
+    }
+    assert!(
+        cycles > 0 && cycles < 40,
+        "{cycles} of 40 orientations had a cycle"
+    );
 }
 
 proptest! {

@@ -53,6 +53,22 @@ pub fn longest_path(
     longest_path_partial(p, orders, at, &|c| left_first.get(c).copied())
 }
 
+/// As [`longest_path`], looking only at the conflicts `active` (increasing): those with the
+/// left hole on the left boom and the right hole on the right one
+/// ([`super::order::active_conflicts`]), the only ones that take part. The same times,
+/// without a pass over every conflict of the problem.
+pub fn longest_path_active(
+    p: &Problem,
+    orders: &[Vec<usize>; BOOMS],
+    at: &Placement,
+    active: &[usize],
+    left_first: &[bool],
+) -> Timing {
+    longest_path_among(p, orders, at, active.iter().copied(), &|c| {
+        left_first.get(c).copied()
+    })
+}
+
 /// As [`longest_path`], with `orient(c)` giving conflict c's orientation (`Some(true)`: left
 /// first) or `None` to drop it: a relaxation, so its makespan bounds every completion.
 pub fn longest_path_partial(
@@ -61,12 +77,26 @@ pub fn longest_path_partial(
     at: &Placement,
     orient: &dyn Fn(usize) -> Option<bool>,
 ) -> Timing {
+    longest_path_among(p, orders, at, 0..p.conflicts.len(), orient)
+}
+
+/// [`longest_path_partial`] over the conflicts `among` (increasing indices; those not
+/// active are skipped as there).
+fn longest_path_among(
+    p: &Problem,
+    orders: &[Vec<usize>; BOOMS],
+    at: &Placement,
+    among: impl Iterator<Item = usize>,
+    orient: &dyn Fn(usize) -> Option<bool>,
+) -> Timing {
     let n = p.n;
-    // Conflict edges first → second, and their reverse for cycle reporting.
-    let mut succ: Vec<Vec<usize>> = vec![Vec::new(); n];
-    let mut pred: Vec<Vec<usize>> = vec![Vec::new(); n];
+    // Conflict edges first → second, in conflict order; their reverse only to report a cycle.
+    let mut edges: Vec<(usize, usize)> = Vec::new();
     let mut indeg = vec![0usize; n];
-    for (c, conflict) in p.conflicts.iter().enumerate() {
+    for c in among {
+        let Some(conflict) = p.conflicts.get(c) else {
+            continue;
+        };
         let active = conflict.left != conflict.right
             && matches!(at[conflict.left], Some((0, _)))
             && matches!(at[conflict.right], Some((1, _)));
@@ -78,9 +108,22 @@ pub fn longest_path_partial(
         } else {
             (conflict.right, conflict.left)
         };
-        succ[a].push(b);
-        pred[b].push(a);
+        edges.push((a, b));
         indeg[b] += 1;
+    }
+    // Each hole's successors, contiguous and in conflict order.
+    let mut first = vec![0usize; n + 1];
+    for &(a, _) in &edges {
+        first[a + 1] += 1;
+    }
+    for h in 0..n {
+        first[h + 1] += first[h];
+    }
+    let mut succ = vec![0usize; edges.len()];
+    let mut fill = first.clone();
+    for &(a, b) in &edges {
+        succ[fill[a]] = b;
+        fill[a] += 1;
     }
     let mut start = vec![f64::NAN; n];
     let mut earliest = vec![0.0f64; n];
@@ -113,12 +156,16 @@ pub fn longest_path_partial(
                 relax(v, end + p.move_s[k][u * n + v], &mut ready);
             }
         }
-        for &v in &succ[u] {
+        for &v in &succ[first[u]..first[u + 1]] {
             relax(v, end, &mut ready);
         }
     }
     let scheduled = at.iter().filter(|a| a.is_some()).count();
     if done < scheduled {
+        let mut pred: Vec<Vec<usize>> = vec![Vec::new(); n];
+        for &(a, b) in &edges {
+            pred[b].push(a);
+        }
         return Timing::Cycle(find_cycle(orders, at, &pred, &start));
     }
     let mut finish_s = [0.0; BOOMS];

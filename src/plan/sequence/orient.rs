@@ -13,7 +13,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::decode::Decoded;
-use super::longest_path::{Times, Timing, longest_path, longest_path_partial};
+use super::longest_path::{Times, Timing, longest_path_active, longest_path_partial};
 use super::model::{BOOMS, Problem};
 use super::order::Placement;
 
@@ -175,7 +175,7 @@ fn flips(inp: &OrientInput, left_first: &mut [bool], mut times: Times) -> (Times
             }
             left_first[c] = !left_first[c];
             evaluations += 1;
-            match longest_path(p, inp.orders, inp.at, left_first) {
+            match longest_path_active(p, inp.orders, inp.at, inp.active, left_first) {
                 Timing::Feasible(t) if cost(&t).better_than(&cost(&times)) => {
                     times = t;
                     accepted += 1;
