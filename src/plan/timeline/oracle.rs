@@ -38,7 +38,7 @@ use crate::rig::{JointVector, Side};
 mod move_ids;
 mod view;
 use move_ids::MoveIds;
-use view::{Corner, Incumbent, View};
+use view::{Corner, Incumbent, View, codes};
 
 /// What a chain activity is: standing at spot s (a hole index, or n for the park), or the
 /// move with this id.
@@ -73,16 +73,6 @@ struct Verdicts {
     vs_stand: [Vec<u8>; BOOMS],
     /// Per left move id: against each right move by id (grown on demand), as `vs_stand`.
     vs_move: Vec<Vec<u8>>,
-}
-
-/// The code of a spot (see [`Verdicts`]).
-fn code(spot: Spot) -> u32 {
-    // Spots and move ids are below the table sizes, which are held in memory.
-    match spot {
-        Spot::Stand(s) => s as u32,
-        Spot::Move(id) => id as u32 + 1,
-        Spot::Unknown => 0,
-    }
 }
 
 /// The cached conflicts of one plan.
@@ -396,7 +386,7 @@ impl<'a> ActivityClearance<'a> {
     ) -> Result<R, PlanError> {
         let spots = self.chain_spots(orders, chains, exact)?;
         let bad_moves = self.bad_moves(orders);
-        let codes = spots.map(|sp| sp.into_iter().map(code).collect());
+        let codes = codes(spots);
         let mut incumbent = self.incumbent.take();
         let corner = incumbent.as_mut().and_then(|incumbent| {
             let from = incumbent.corner(orders)?;
@@ -482,7 +472,7 @@ impl ChainConflicts for ActivityClearance<'_> {
         let last = [chains[0].activities() - 1, chains[1].activities() - 1];
         self.incumbent = Some(Incumbent {
             orders: orders.clone(),
-            codes: spots.map(|sp| sp.into_iter().map(code).collect()),
+            codes: codes(spots),
             last,
             finish: [false, true].map(|enforce| LazyFinishable::new(last, enforce)),
         });

@@ -5,7 +5,22 @@
 
 use super::super::super::sequence::grid::{Cells, LazyFinishable};
 use super::super::super::sequence::model::BOOMS;
-use super::{ActivityClearance, CLASH, Spot, UNKNOWN, code};
+use super::{ActivityClearance, CLASH, Spot, UNKNOWN};
+
+/// The code of a spot (see [`super::Verdicts`]).
+fn code(spot: Spot) -> u32 {
+    // Spots and move ids are below the table sizes, which are held in memory.
+    match spot {
+        Spot::Stand(s) => s as u32,
+        Spot::Move(id) => id as u32 + 1,
+        Spot::Unknown => 0,
+    }
+}
+
+/// The code of every activity of two chains, from their spots.
+pub(super) fn codes(spots: [Vec<Spot>; BOOMS]) -> [Vec<u32>; BOOMS] {
+    spots.map(|sp| sp.into_iter().map(code).collect())
+}
 
 impl ActivityClearance<'_> {
     /// Whether spots `left` and `right` conflict, from what is known (unknown counts as
