@@ -12,7 +12,7 @@ use jumbo::whatif::context::nominal_scenario;
 use jumbo::whatif::evaluate::run_method;
 use jumbo::whatif::rng::Stream;
 use jumbo::whatif::sensors::sense_scenario;
-use jumbo::whatif::transits::Pruning;
+use jumbo::whatif::transits::{Pairs, Pruning};
 use jumbo::whatif::{
     Axis, Context, NoiseModel, SweepSpec, WhatifMethod, paper_parking, replan, replan_with,
 };
@@ -119,10 +119,13 @@ fn compare_with_full_plan(scenario: &jumbo::whatif::Scenario, same_sequence: boo
             (a - b).abs() < 1e-6,
             "safe makespan {a} vs the full plan's {b}"
         );
+        // With every pair decided, the conflicts are the full plan's too.
+        let every = replan_with(&ctx, &pose, &face, &park, (Pruning::Coarse, Pairs::All)).unwrap();
+        assert!((every.retimed.makespan_s() - b).abs() < 1e-6);
         let c = &full.timeline.counts;
-        assert_eq!(ours.retimed.hole_conflicts.len(), c.stay_stay);
-        assert_eq!(ours.retimed.transits.transit_stay, c.transit_stay);
-        assert_eq!(ours.retimed.transits.transit_transit, c.transit_transit);
+        assert_eq!(every.retimed.hole_conflicts.len(), c.stay_stay);
+        assert_eq!(every.retimed.transits.transit_stay, c.transit_stay);
+        assert_eq!(every.retimed.transits.transit_transit, c.transit_transit);
     }
 }
 
@@ -154,7 +157,18 @@ fn at_the_nominal_scenario_the_safe_makespan_is_the_full_plans() {
         "{} vs {safe}",
         ours.retimed.makespan_s()
     );
-    assert_eq!(ours.retimed.conflicts, full.timeline.conflicts);
+    // The timing found only some of the conflicts, each one of the full plan's; with every
+    // pair decided it finds them all.
+    assert!(ours.retimed.conflicts.len() < full.timeline.conflicts.len());
+    assert!(
+        ours.retimed
+            .conflicts
+            .iter()
+            .all(|c| full.timeline.conflicts.contains(c))
+    );
+    let park = ctx.nominal.park;
+    let every = replan_with(&ctx, &pose, &face, &park, (Pruning::Coarse, Pairs::All)).unwrap();
+    assert_eq!(every.retimed.conflicts, full.timeline.conflicts);
 }
 
 #[test]
@@ -233,8 +247,8 @@ fn the_pruned_transit_conflicts_are_the_brute_force_conflicts() {
         let pose = scenario.carriage_in_face(&rig, &ctx.tracks);
         let face = scenario.face(&site);
         let park = ctx.nominal.park;
-        let pruned = replan_with(&ctx, &pose, &face, &park, Pruning::Coarse).unwrap();
-        let brute = replan_with(&ctx, &pose, &face, &park, Pruning::None).unwrap();
+        let pruned = replan_with(&ctx, &pose, &face, &park, (Pruning::Coarse, Pairs::All)).unwrap();
+        let brute = replan_with(&ctx, &pose, &face, &park, (Pruning::None, Pairs::All)).unwrap();
         let (p, b) = (&pruned.retimed, &brute.retimed);
         assert_eq!(p.conflicts, b.conflicts, "scenario {i}");
         assert_eq!(p.transits.transit_stay, b.transits.transit_stay);
@@ -248,6 +262,60 @@ fn the_pruned_transit_conflicts_are_the_brute_force_conflicts() {
     }
     assert!(saved, "the certificates never saved a motion check");
     assert!(probed, "the probe never decided a pair");
+}
+
+#[test]
+fn the_timing_asks_fewer_pairs_and_times_the_round_as_with_every_pair_decided() {
+    let (rig, site, pattern) = (paper_rig(), paper_site(), pattern());
+    let ctx = Context::new(&rig, &site, &pattern, NoiseModel::default(), vec![]).unwrap();
+    let spec = spec(
+        Axis::Uniform {
+            lo: 0.0,
+            hi: 1000.0,
+        },
+        10,
+    );
+    let (mut enforced, mut fewer) = (0, 0);
+    // The sweep's scenarios, and last the nominal one (where the parks are enforced).
+    for i in 0..=spec.len() as u64 {
+        let scenario = if i < spec.len() as u64 {
+            spec.scenario(i, &mut Stream::for_scenario(13, i))
+        } else {
+            nominal_scenario()
+        };
+        let pose = scenario.carriage_in_face(&rig, &ctx.tracks);
+        let (face, park) = (scenario.face(&site), ctx.nominal.park);
+        let run = |pairs| replan_with(&ctx, &pose, &face, &park, (Pruning::Coarse, pairs)).unwrap();
+        let (needed, all) = (run(Pairs::Needed), run(Pairs::All));
+        let (n, a) = (&needed.retimed, &all.retimed);
+        assert_eq!(n.parks_enforced, a.parks_enforced, "scenario {i}");
+        enforced += usize::from(a.parks_enforced);
+        match (&n.timing, &a.timing) {
+            (Ok(tn), Ok(ta)) => {
+                for k in 0..2 {
+                    assert_eq!(tn.times[k].len(), ta.times[k].len());
+                    for (x, y) in tn.times[k].iter().zip(&ta.times[k]) {
+                        assert!((x - y).abs() <= 1e-9, "scenario {i}: {x} against {y}");
+                    }
+                }
+                assert_eq!(tn.stats.flips, ta.stats.flips, "scenario {i}");
+                // Each conflict found is one of every pair's, oriented alike.
+                for (c, o) in n.conflicts.iter().zip(&tn.left_first) {
+                    let j = a.conflicts.iter().position(|x| x == c);
+                    assert!(j.is_some(), "scenario {i}: {c:?} is no conflict");
+                    assert_eq!(ta.left_first[j.unwrap()], *o, "scenario {i}: {c:?}");
+                }
+            }
+            (Err(en), Err(ea)) => assert_eq!(en, ea, "scenario {i}"),
+            (tn, ta) => panic!("scenario {i}: {tn:?} against {ta:?}"),
+        }
+        assert!(n.transits.transit_stay <= a.transits.transit_stay);
+        assert!(n.transits.transit_transit <= a.transits.transit_transit);
+        assert!(n.park_conflicts <= a.park_conflicts);
+        fewer += usize::from(n.conflicts.len() < a.conflicts.len());
+    }
+    assert!(fewer > spec.len() / 2, "only {fewer} asked fewer pairs");
+    assert!(enforced > 0, "parks never enforced");
 }
 
 #[test]

@@ -55,13 +55,14 @@ pub struct MethodOutcome {
     /// Boom-to-boom conflicts between the holes the two booms were given (stay against
     /// stay).
     pub conflicts: usize,
-    /// Conflicts of a move of one boom with a stay or a move of the other.
+    /// Conflicts of a move of one boom with a stay or a move of the other, among the pairs
+    /// the timing asked about (`retime`'s module doc): the ones that could change the times.
     pub transit_conflicts: usize,
     /// Pairs of stays, one per boom, that the safe times let overlap and whose
     /// configurations break the boom-to-boom margin (the solids are in the carriage frame, so
     /// this is the same at the true pose).
     pub boom_violations: usize,
-    /// Conflicts of an activity with a boom standing at park.
+    /// Conflicts of an activity with a boom standing at park, among the pairs asked about.
     pub park_conflicts: usize,
     /// Whether those were kept apart (else the plan lets them overlap, as `jumbo plan`
     /// reports in its warnings).

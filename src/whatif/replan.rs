@@ -36,7 +36,7 @@ use super::conflicts::scenario_conflicts;
 use super::context::Context;
 use super::nominal::NominalPlan;
 use super::retime::{RetimeInput, Retimed, retime};
-use super::transits::Pruning;
+use super::transits::{Pairs, Pruning};
 use crate::face::Face;
 use crate::ik::{IkOptions, solve};
 use crate::kinematics::Pose;
@@ -133,16 +133,23 @@ pub fn replan(
     estimated_face: &Face,
     park: &[JointVector; 2],
 ) -> Result<ScenarioPlan, ReplanError> {
-    replan_with(ctx, estimated_pose, estimated_face, park, Pruning::Coarse)
+    replan_with(
+        ctx,
+        estimated_pose,
+        estimated_face,
+        park,
+        (Pruning::Coarse, Pairs::Needed),
+    )
 }
 
-/// [`replan`] with the transit conflicts found with `pruning` (the tests' brute force).
+/// [`replan`] with the transit conflicts found with `pruning`, on the pairs `pairs` says
+/// (the tests' brute force and reference).
 pub fn replan_with(
     ctx: &Context,
     estimated_pose: &Pose,
     estimated_face: &Face,
     park: &[JointVector; 2],
-    pruning: Pruning,
+    (pruning, pairs): (Pruning, Pairs),
 ) -> Result<ScenarioPlan, ReplanError> {
     let s = &ctx.rig.planning;
     let nominal = &ctx.nominal;
@@ -175,6 +182,7 @@ pub fn replan_with(
         model: &model,
         step_mm: s.motion_step_mm,
         pruning,
+        pairs,
     };
     let retimed = retime(&inp, &holes, &lengths_mm, &assigned, &parked, holes_apart)?;
     Ok(ScenarioPlan {

@@ -13,24 +13,36 @@
 //! `move_s(park, q)`, as the full plan does); no activity of one boom may overlap a
 //! conflicting one of the other. Stay against stay is [`super::conflicts`], transits
 //! [`super::transits`]; conflicts with a park are enforced when the round can be finished
-//! that way (`Retimed::parks_enforced`), as in the timeline. The conflicts go to the timing in (left
-//! activity, right activity) order, as the timeline gives them, with the nominal plan's
-//! flip limit: at the nominal scenario the scenario plan's chains and conflicts are the full
+//! that way (`Retimed::parks_enforced`), as in the timeline, with the nominal plan's flip
+//! limit: at the nominal scenario the scenario plan's chains and conflicts are the full
 //! plan's, and so is its safe makespan (`tests/whatif_plan.rs`).
+//!
+//! **Only the pairs the timing needs are decided** ([`Pairs::Needed`]): the safe timing is
+//! `plan::sequence::safe_lazy::safe_timing_cells`, which gives the eager timing's times
+//! asking about a few pairs (its module doc proves it), and [`super::transits::TransitCells`]
+//! decides each pair when first asked. Whether the parks can be enforced is a search for a
+//! way to finish the round (`LazyFinishable`); when there is none, that search meets every
+//! pair it can reach, so it is first run on the grid without the transits' conflicts (the
+//! stays' and parks' pairs, which are cheap): a round that grid cannot finish, the full one
+//! cannot either. Each scenario's times are those of every pair decided first
+//! ([`Pairs::All`], the reference `tests/whatif_plan.rs` compares with); the conflicts and
+//! counts reported are those found.
 //!
 //! A scenario whose orders cannot be timed safely is an outcome
 //! ([`Retimed::timing`] is `Err` with the reason), not an error.
 
 use super::conflicts::HoleConflicts;
 use super::replan::{Assigned, ReplanError};
-use super::transits::{BoomRound, Pruning, TransitCounts, transit_conflicts};
+use super::transits::{BoomRound, Pairs, Pruning, TransitCells, TransitCounts, transit_conflicts};
 use crate::plan::clearance::{ClearanceModel, PosedBoom};
 use crate::plan::collars::PlacedHole;
 use crate::plan::sequence::Conflict;
 use crate::plan::sequence::TimingSettings;
+use crate::plan::sequence::events::Activity;
 use crate::plan::sequence::events::{ActivityConflict, BoomChain};
-use crate::plan::sequence::grid::{ConflictTable, Finishable};
+use crate::plan::sequence::grid::{Cells, ConflictTable, Finishable, LazyFinishable};
 use crate::plan::sequence::safe::{SafeInput, SafeOutcome, SafeTimes, safe_timing};
+use crate::plan::sequence::safe_lazy::safe_timing_cells;
 use crate::rig::{JointVector, Rig, Side};
 
 /// A re-timed scenario plan.
@@ -43,13 +55,13 @@ pub struct Retimed {
     /// Stay-against-stay conflicts: holes given to the two booms whose configurations come
     /// closer than the boom-to-boom margin.
     pub hole_conflicts: Vec<Conflict>,
-    /// Every enforced activity conflict (stays, transits, and parks when enforced), in
-    /// (left, right) order.
+    /// The enforced activity conflicts found (stays, transits, and parks when enforced), in
+    /// (left, right) order: with [`Pairs::All`] every one, else those the timing asked about.
     pub conflicts: Vec<ActivityConflict>,
     /// Whether the conflicts with a park are enforced (else their overlaps are not counted
     /// anywhere: the what-if reports stay-against-stay violations only).
     pub parks_enforced: bool,
-    /// Conflicts with a park found, enforced or not.
+    /// Conflicts with a park found, enforced or not (among the pairs asked about).
     pub park_conflicts: usize,
     /// The transit conflicts by kind.
     pub transits: TransitCounts,
@@ -80,6 +92,8 @@ pub struct RetimeInput<'a> {
     pub step_mm: f64,
     /// How the transit conflicts are found.
     pub pruning: Pruning,
+    /// Which pairs are decided.
+    pub pairs: Pairs,
 }
 
 /// Re-times the nominal orders for `assigned`, the booms parked at `park`.
@@ -128,37 +142,18 @@ pub fn retime(
             .collect(),
         park: (&park[k].0, &park[k].1),
     });
-    let found = transit_conflicts(inp.model, rounds, &holes_apart, inp.step_mm, inp.pruning)?;
-    let (mut conflicts, transits) = (found.hard, found.counts);
-    let position = |k: usize, h: usize| orders[k].iter().position(|&x| x == h);
-    for c in &holes_apart.conflicts {
-        let (Some(i), Some(j)) = (position(0, c.left), position(1, c.right)) else {
-            return Err(ReplanError::Internal(format!(
-                "conflict of holes {} and {} outside the orders",
-                c.left, c.right
-            )));
-        };
-        conflicts.push(ActivityConflict {
-            left: 2 * i + 2,
-            right: 2 * j + 2,
-        });
-    }
-    // Parks are enforced when the round can be finished that way, as in the timeline.
     let acts = [chains[0].activities(), chains[1].activities()];
-    let mut all = conflicts.clone();
-    all.extend(found.parks.iter().copied());
-    let table = ConflictTable::new(acts, &all);
-    let parks_enforced = Finishable::new(&table, [acts[0] - 1, acts[1] - 1]).at([0, 0]);
-    let park_conflicts = found.parks.len();
-    if parks_enforced {
-        conflicts = all;
-    }
-    conflicts.sort_unstable_by_key(|c| (c.left, c.right));
-    let outcome = safe_timing(&SafeInput {
-        chains: chains.clone(),
-        conflicts: &conflicts,
-        max_flips: inp.max_flips,
-    });
+    let timed = match inp.pairs {
+        Pairs::Needed => time_needed(inp, &chains, rounds, &holes_apart)?,
+        Pairs::All => time_all(inp, &chains, &orders, rounds, &holes_apart, acts)?,
+    };
+    let Timed {
+        conflicts,
+        parks_enforced,
+        park_conflicts,
+        transits,
+        outcome,
+    } = timed;
     let timing = match outcome {
         SafeOutcome::Timed(t) => Ok(*t),
         SafeOutcome::Unresolved { conflict, reason } => {
@@ -181,6 +176,100 @@ pub fn retime(
         conflicts,
         transits,
         timing,
+    })
+}
+
+/// What the timing of either kind gives.
+struct Timed {
+    conflicts: Vec<ActivityConflict>,
+    parks_enforced: bool,
+    park_conflicts: usize,
+    transits: TransitCounts,
+    outcome: SafeOutcome,
+}
+
+/// The timing asking only the pairs it needs ([`Pairs::Needed`]).
+fn time_needed(
+    inp: &RetimeInput,
+    chains: &[BoomChain; 2],
+    rounds: [BoomRound; 2],
+    holes_apart: &HoleConflicts,
+) -> Result<Timed, ReplanError> {
+    let mut cells = TransitCells::new(inp.model, rounds, holes_apart, inp.step_mm, inp.pruning)?;
+    let last = [chains[0].activities() - 1, chains[1].activities() - 1];
+    // Parks are enforced when the round can be finished that way, as in the timeline.
+    // A round that cannot be finished even without the transits' conflicts is ruled out
+    // first, asking only the cheap pairs (stays and parks).
+    let relaxed = LazyFinishable::new(last, true).at(&mut NoTransits(chains, &mut cells), [0, 0]);
+    let parks_enforced = relaxed && LazyFinishable::new(last, true).at(&mut cells, [0, 0]);
+    let lazy = safe_timing_cells(chains, &mut cells, parks_enforced, inp.max_flips);
+    if let Some(e) = cells.error() {
+        return Err(e.into());
+    }
+    Ok(Timed {
+        conflicts: lazy.conflicts,
+        parks_enforced,
+        park_conflicts: cells.park_conflicts,
+        transits: cells.counts,
+        outcome: lazy.outcome,
+    })
+}
+
+/// The grid without its transits' conflicts: fewer conflicts, so a round it cannot finish
+/// the full grid cannot either.
+struct NoTransits<'c, C>(&'c [BoomChain; 2], &'c mut C);
+
+impl<C: Cells> Cells for NoTransits<'_, C> {
+    fn clash(&mut self, a: usize, b: usize, enforce_parks: bool) -> bool {
+        let transit = |k: usize, j: usize| matches!(self.0[k].activity(j), Activity::Transit(_));
+        !(transit(0, a) || transit(1, b)) && self.1.clash(a, b, enforce_parks)
+    }
+}
+
+/// The timing with every pair decided first ([`Pairs::All`]).
+fn time_all(
+    inp: &RetimeInput,
+    chains: &[BoomChain; 2],
+    orders: &[Vec<usize>; 2],
+    rounds: [BoomRound; 2],
+    holes_apart: &HoleConflicts,
+    acts: [usize; 2],
+) -> Result<Timed, ReplanError> {
+    let found = transit_conflicts(inp.model, rounds, holes_apart, inp.step_mm, inp.pruning)?;
+    let mut conflicts = found.hard;
+    let position = |k: usize, h: usize| orders[k].iter().position(|&x| x == h);
+    for c in &holes_apart.conflicts {
+        let (Some(i), Some(j)) = (position(0, c.left), position(1, c.right)) else {
+            return Err(ReplanError::Internal(format!(
+                "conflict of holes {} and {} outside the orders",
+                c.left, c.right
+            )));
+        };
+        conflicts.push(ActivityConflict {
+            left: 2 * i + 2,
+            right: 2 * j + 2,
+        });
+    }
+    // Parks are enforced when the round can be finished that way, as in the timeline.
+    let mut all = conflicts.clone();
+    all.extend(found.parks.iter().copied());
+    let table = ConflictTable::new(acts, &all);
+    let parks_enforced = Finishable::new(&table, [acts[0] - 1, acts[1] - 1]).at([0, 0]);
+    if parks_enforced {
+        conflicts = all;
+    }
+    conflicts.sort_unstable_by_key(|c| (c.left, c.right));
+    let outcome = safe_timing(&SafeInput {
+        chains: chains.clone(),
+        conflicts: &conflicts,
+        max_flips: inp.max_flips,
+    });
+    Ok(Timed {
+        conflicts,
+        parks_enforced,
+        park_conflicts: found.parks.len(),
+        transits: found.counts,
+        outcome,
     })
 }
 

@@ -23,6 +23,10 @@
 //! ≥ 0 (the stay pairs' bounds of [`super::conflicts`], or the bounding capsules',
 //! `ClearanceModel::boom_to_boom_sign_mm`) is not measured.
 //!
+//! **Which pairs**: [`TransitCells`] decides a pair when it is first asked (the scenario
+//! plan's timing asks only the pairs it needs) and keeps the verdict; [`transit_conflicts`]
+//! decides every pair, the reference the tests compare with.
+//!
 //! **Deciding a pair**: [`crate::plan::clearance::certify::move_vs_standing`], the rule the
 //! timeline oracle applies too, whose certificates in front of the motion check (the
 //! bisection, and at its tight end a breach or a narrow interval) each imply its verdict ([`Pruning::Coarse`]; [`Pruning::None`] skips the bisection and applies the
@@ -36,6 +40,7 @@ use crate::plan::clearance::{
     BoomBoxes, ClearanceError, ClearanceModel, DecidedBy, PosedBoom, SweptMove, move_vs_standing,
 };
 use crate::plan::sequence::events::{Activity, ActivityConflict, BoomChain};
+use crate::plan::sequence::grid::Cells;
 use crate::rig::{JointVector, Side};
 
 /// Whether to decide pairs with the certificates before the definition.
@@ -45,6 +50,15 @@ pub enum Pruning {
     Coarse,
     /// Fine boxes and the motion check for every pair: the brute force.
     None,
+}
+
+/// Which pairs of activities a scenario plan decides.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Pairs {
+    /// Only those the safe timing asks about ([`TransitCells`]): what the what-if runs.
+    Needed,
+    /// Every pair, before the timing: the reference the tests compare with.
+    All,
 }
 
 /// How many transit conflicts of each kind, and what deciding them cost.
@@ -82,8 +96,137 @@ enum Place<'a> {
     Transit(Box<Transit>),
 }
 
-/// Every transit conflict of the two rounds, in (left activity, right activity) order.
-/// `holes` are the stay-against-stay results, whose slacks serve as the moves' ends.
+/// The two rounds' pairs, decided one at a time as asked and kept: the transit rules above,
+/// the stay-against-stay conflicts of [`super::conflicts`], and parks by the slack's sign.
+/// As [`Cells`] it answers the safe timing's questions
+/// (`plan::sequence::safe_lazy`), which asks only the pairs that can change the times.
+pub struct TransitCells<'a> {
+    places: [Vec<Place<'a>>; 2],
+    ctx: Ctx<'a>,
+    /// Per cell (left activity × right activity): 0 not decided, 1 clear, 2 clash.
+    verdict: Vec<u8>,
+    /// The decided pairs' transit conflicts by kind, and the cost.
+    pub counts: TransitCounts,
+    /// Pairs with a park decided to clash (whether or not parks are enforced).
+    pub park_conflicts: usize,
+    /// The first error met (a pair that met one counts as a clash until it is read).
+    error: Option<ClearanceError>,
+}
+
+impl<'a> TransitCells<'a> {
+    /// The pairs of `rounds`, none decided yet; `holes` are the stay-against-stay results
+    /// (a pair of holes conflicts when its slack is below 0), whose slacks also serve as
+    /// the moves' ends.
+    pub fn new(
+        model: &'a ClearanceModel,
+        rounds: [BoomRound<'a>; 2],
+        holes: &'a HoleConflicts,
+        step_mm: f64,
+        pruning: Pruning,
+    ) -> Result<TransitCells<'a>, ClearanceError> {
+        let places = [places(model, &rounds[0])?, places(model, &rounds[1])?];
+        let cells = places[0].len() * places[1].len();
+        Ok(TransitCells {
+            ctx: Ctx {
+                model,
+                step_mm,
+                pruning,
+                hole_slack_mm: &holes.slack_mm,
+                park_slack_mm: std::array::from_fn(|_| {
+                    RefCell::new(vec![f64::NAN; holes.slack_mm.len()])
+                }),
+            },
+            verdict: vec![0; cells],
+            counts: TransitCounts::default(),
+            park_conflicts: 0,
+            error: None,
+            places,
+        })
+    }
+
+    /// Whether left activity `a` and right activity `b` may not overlap (parks included),
+    /// decided now if not yet.
+    pub fn decide(&mut self, a: usize, b: usize) -> Result<bool, ClearanceError> {
+        let cols = self.places[1].len();
+        match self.verdict[a * cols + b] {
+            1 => return Ok(false),
+            2 => return Ok(true),
+            _ => {}
+        }
+        let (ctx, counts) = (&self.ctx, &mut self.counts);
+        let [left, right] = &mut self.places;
+        let (pa, pb) = (&mut left[a], &mut right[b]);
+        let left_parked = matches!(pa, Place::Park(..));
+        let any_park = left_parked || matches!(pb, Place::Park(..));
+        let clash = match (pa, pb) {
+            // Holes conflict when their slack (or its lower bound) is below 0.
+            (Place::Stay(Some(ha), ..), Place::Stay(Some(hb), ..)) => ctx
+                .hole_slack_mm
+                .get(*ha)
+                .and_then(|r| r.get(*hb))
+                .is_some_and(|s| *s < 0.0),
+            (Place::Stay(..), Place::Stay(..)) => false,
+            // A park against a stay or a park: the slack's sign, exactly as the timeline
+            // decides it (a park's slack against a hole is also a move's end, so kept).
+            (Place::Park(l, _), Place::Park(r, _)) => ctx.model.boom_to_boom_sign_mm(l, r) < 0.0,
+            (Place::Park(l, _), Place::Stay(h, r, _))
+            | (Place::Stay(h, l, _), Place::Park(r, _)) => {
+                let parked = if left_parked { Side::Left } else { Side::Right };
+                let measure = || ctx.model.boom_to_boom_sign_mm(l, r);
+                match h {
+                    Some(h) => ctx.park_slack(parked, *h, measure) < 0.0,
+                    None => measure() < 0.0,
+                }
+            }
+            (Place::Transit(t), Place::Park(p, bx)) | (Place::Park(p, bx), Place::Transit(t)) => {
+                ctx.transit_vs_stay(t, None, p, bx, counts)?
+            }
+            (Place::Transit(t), Place::Stay(h, p, bx))
+            | (Place::Stay(h, p, bx), Place::Transit(t)) => {
+                let c = ctx.transit_vs_stay(t, *h, p, bx, counts)?;
+                counts.transit_stay += usize::from(c);
+                c
+            }
+            (Place::Transit(t), Place::Transit(u)) => {
+                let c = ctx.transit_vs_transit(t, u, counts)?;
+                counts.transit_transit += usize::from(c);
+                c
+            }
+        };
+        self.park_conflicts += usize::from(clash && any_park);
+        self.verdict[a * cols + b] = 1 + u8::from(clash);
+        Ok(clash)
+    }
+
+    /// The first error any question met, if one did.
+    pub fn error(&mut self) -> Option<ClearanceError> {
+        self.error.take()
+    }
+
+    /// Whether activity `j` of boom `k` is a park.
+    fn is_park(&self, k: usize, j: usize) -> bool {
+        matches!(self.places[k][j], Place::Park(..))
+    }
+}
+
+impl Cells for TransitCells<'_> {
+    fn clash(&mut self, a: usize, b: usize, enforce_parks: bool) -> bool {
+        if !enforce_parks && (self.is_park(0, a) || self.is_park(1, b)) {
+            return false;
+        }
+        match self.decide(a, b) {
+            Ok(c) => c,
+            Err(e) => {
+                // Kept for the caller, who fails the scenario on it.
+                self.error.get_or_insert(e);
+                true
+            }
+        }
+    }
+}
+
+/// Every transit conflict of the two rounds, in (left activity, right activity) order: every
+/// pair of [`TransitCells`] decided (the what-if asks only the ones its timing needs).
 pub fn transit_conflicts(
     model: &ClearanceModel,
     rounds: [BoomRound; 2],
@@ -91,60 +234,27 @@ pub fn transit_conflicts(
     step_mm: f64,
     pruning: Pruning,
 ) -> Result<TransitConflicts, ClearanceError> {
-    let mut places = [places(model, &rounds[0])?, places(model, &rounds[1])?];
-    let ctx = Ctx {
-        model,
-        step_mm,
-        pruning,
-        hole_slack_mm: &holes.slack_mm,
-        park_slack_mm: std::array::from_fn(|_| RefCell::new(vec![f64::NAN; holes.slack_mm.len()])),
-    };
-    let mut counts = TransitCounts::default();
-    let mut out = Vec::new();
-    let mut parks = Vec::new();
-    let [left, right] = &mut places;
-    for (a, pa) in left.iter_mut().enumerate() {
-        for (b, pb) in right.iter_mut().enumerate() {
-            let clash = match (&mut *pa, &mut *pb) {
-                (Place::Stay(..), Place::Stay(..)) => continue,
-                (Place::Park(l, _), Place::Park(r, _))
-                | (Place::Park(l, _), Place::Stay(_, r, _))
-                | (Place::Stay(_, l, _), Place::Park(r, _)) => {
-                    // A park against a stay or a park: the slack's sign, exactly as the
-                    // timeline decides it.
-                    if model.boom_to_boom_sign_mm(l, r) < 0.0 {
-                        parks.push(ActivityConflict { left: a, right: b });
-                    }
-                    continue;
-                }
-                (Place::Transit(t), Place::Park(p, bx))
-                | (Place::Park(p, bx), Place::Transit(t)) => {
-                    if ctx.transit_vs_stay(t, None, p, bx, &mut counts)? {
-                        parks.push(ActivityConflict { left: a, right: b });
-                    }
-                    continue;
-                }
-                (Place::Transit(t), Place::Stay(h, p, bx))
-                | (Place::Stay(h, p, bx), Place::Transit(t)) => {
-                    let c = ctx.transit_vs_stay(t, *h, p, bx, &mut counts)?;
-                    counts.transit_stay += usize::from(c);
-                    c
-                }
-                (Place::Transit(t), Place::Transit(u)) => {
-                    let c = ctx.transit_vs_transit(t, u, &mut counts)?;
-                    counts.transit_transit += usize::from(c);
-                    c
-                }
-            };
-            if clash {
-                out.push(ActivityConflict { left: a, right: b });
+    let mut cells = TransitCells::new(model, rounds, holes, step_mm, pruning)?;
+    let (mut out, mut parks) = (Vec::new(), Vec::new());
+    for a in 0..cells.places[0].len() {
+        for b in 0..cells.places[1].len() {
+            let stays = matches!(cells.places[0][a], Place::Stay(..))
+                && matches!(cells.places[1][b], Place::Stay(..));
+            if stays || !cells.decide(a, b)? {
+                continue;
+            }
+            let c = ActivityConflict { left: a, right: b };
+            if cells.is_park(0, a) || cells.is_park(1, b) {
+                parks.push(c);
+            } else {
+                out.push(c);
             }
         }
     }
     Ok(TransitConflicts {
         hard: out,
         parks,
-        counts,
+        counts: cells.counts,
     })
 }
 

@@ -25,6 +25,7 @@ pub mod orient;
 pub mod overlap_lp;
 pub mod report;
 pub mod safe;
+pub mod safe_lazy;
 pub mod safe_lp;
 pub mod safe_search;
 pub mod search;
