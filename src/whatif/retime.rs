@@ -200,8 +200,8 @@ fn time_needed(
     // Parks are enforced when the round can be finished that way, as in the timeline.
     // A round that cannot be finished even without the transits' conflicts is ruled out
     // first, asking only the cheap pairs (stays and parks).
-    let relaxed = LazyFinishable::new(last, true).at(&mut NoTransits(chains, &mut cells), [0, 0]);
-    let parks_enforced = relaxed && LazyFinishable::new(last, true).at(&mut cells, [0, 0]);
+    let relaxed = LazyFinishable::new(last, true).at_start(&mut NoTransits(chains, &mut cells));
+    let parks_enforced = relaxed && LazyFinishable::new(last, true).at_start(&mut cells);
     let lazy = safe_timing_cells(chains, &mut cells, parks_enforced, inp.max_flips);
     if let Some(e) = cells.error() {
         return Err(e.into());

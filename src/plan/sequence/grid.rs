@@ -216,6 +216,38 @@ impl LazyFinishable {
         }
     }
 
+    /// Whether the round can be finished from the start (both booms at park): [`Self::at`]
+    /// of [0, 0], but first ruling out a *cut*, a step of one boom (its transit and the
+    /// stay or park it leads to) blocked wherever the other boom stands. Every way to finish
+    /// takes each step of each boom once, with the other standing somewhere, so a cut leaves
+    /// none; proving that by search would visit every cell reachable from the start.
+    pub fn at_start(&mut self, cells: &mut impl Cells) -> bool {
+        let [na, nb] = self.n;
+        let enforce = self.enforce_parks;
+        let left_cut = (0..na - 1).any(|i| {
+            (0..nb).all(|ib| {
+                cells.clash(2 * i + 1, 2 * ib, enforce) || cells.clash(2 * i + 2, 2 * ib, enforce)
+            })
+        });
+        let cut = left_cut
+            || (0..nb - 1).any(|j| {
+                (0..na).all(|ia| {
+                    cells.clash(2 * ia, 2 * j + 1, enforce)
+                        || cells.clash(2 * ia, 2 * j + 2, enforce)
+                })
+            });
+        if cut {
+            self.mark_dead([0, 0]);
+            return false;
+        }
+        self.at(cells, [0, 0])
+    }
+
+    /// Records that the round cannot be finished from activities `cur` (both even).
+    fn mark_dead(&mut self, cur: [usize; BOOMS]) {
+        self.memo[(cur[0] / 2) * self.n[1] + cur[1] / 2] = NO;
+    }
+
     /// Whether the round can be finished with the booms standing at activities `cur`
     /// (both even), asking `cells` for what it needs.
     pub fn at(&mut self, cells: &mut impl Cells, cur: [usize; BOOMS]) -> bool {
@@ -379,6 +411,9 @@ mod tests {
             // Asked in both orders, so that answers come from the memo and from searches.
             let (mut lazy, mut backwards) =
                 (LazyFinishable::new(last, enforce), LazyFinishable::new(last, enforce));
+            // From the start, with the cuts ruled out first.
+            let mut start = LazyFinishable::new(last, enforce);
+            proptest::prop_assert_eq!(start.at_start(&mut &t), eager.at([0, 0]));
             for a in (0..=last[0]).step_by(2) {
                 for b in (0..=last[1]).step_by(2) {
                     proptest::prop_assert_eq!(lazy.at(&mut &t, [a, b]), eager.at([a, b]));

@@ -101,7 +101,7 @@ pub fn walk_cells_until<C: Cells>(
     if stop(std::array::from_fn(|k| rest[k][0])) {
         return WalkEnd::Stopped;
     }
-    if !finishable.at(cells, cur) {
+    if !finishable.at_start(cells) {
         return WalkEnd::Unfinishable;
     }
     while cur[0] < last[0] || cur[1] < last[1] {
