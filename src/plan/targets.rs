@@ -63,16 +63,31 @@ pub fn joint_targets(
         .iter()
         .map(|h| Side::BOTH.map(|side| hole_task(rig, carriage_in_face, h, side)))
         .collect();
-    // Every (hole, boom) pair is independent: solve them on every core (an out-of-reach
-    // pair costs every seed, about 70 times a reached one). The results do not depend on
-    // the thread count.
-    let outs: Vec<IkOutcome> = (0..2 * holes.len())
+    // Every (hole, boom) pair is independent: solve them on every core. An out-of-reach
+    // pair would cost every seed, about 70 times a reached one, so after its first seed
+    // fails the solve tries to prove it out of reach (`ik::reach_proof`, sound: such a
+    // pair fails with every seed) and stops there. Its outcome is then the first seed's end,
+    // so a hole neither boom reaches is solved again with every seed, for the diagnosis to
+    // read the same outcome as without the proof. The results do not depend on the thread
+    // count.
+    let quick = IkOptions {
+        prove_out_of_reach: true,
+        ..opts.clone()
+    };
+    let mut outs: Vec<IkOutcome> = (0..2 * holes.len())
         .into_par_iter()
         .map(|j| {
             let side = Side::BOTH[j % 2];
-            solve(rig.boom(side), &tasks[j / 2][j % 2], None, opts)
+            solve(rig.boom(side), &tasks[j / 2][j % 2], None, &quick)
         })
         .collect();
+    for (h, pair) in outs.chunks_exact_mut(2).enumerate() {
+        if !pair.iter().any(|o| o.solved) {
+            for (k, o) in pair.iter_mut().enumerate() {
+                *o = solve(rig.boom(Side::BOTH[k]), &tasks[h][k], None, opts);
+            }
+        }
+    }
     outs.chunks_exact(2)
         .zip(&tasks)
         .map(|(outs, tasks)| {
