@@ -74,19 +74,21 @@ pub fn joint_targets(
         prove_out_of_reach: true,
         ..opts.clone()
     };
+    let solve_pair = |j: usize, opts: &IkOptions| {
+        let side = Side::BOTH[j % 2];
+        solve(rig.boom(side), &tasks[j / 2][j % 2], None, opts)
+    };
     let mut outs: Vec<IkOutcome> = (0..2 * holes.len())
         .into_par_iter()
-        .map(|j| {
-            let side = Side::BOTH[j % 2];
-            solve(rig.boom(side), &tasks[j / 2][j % 2], None, &quick)
-        })
+        .map(|j| solve_pair(j, &quick))
         .collect();
-    for (h, pair) in outs.chunks_exact_mut(2).enumerate() {
-        if !pair.iter().any(|o| o.solved) {
-            for (k, o) in pair.iter_mut().enumerate() {
-                *o = solve(rig.boom(Side::BOTH[k]), &tasks[h][k], None, opts);
-            }
-        }
+    let again: Vec<usize> = (0..holes.len())
+        .filter(|&h| !outs[2 * h].solved && !outs[2 * h + 1].solved)
+        .flat_map(|h| [2 * h, 2 * h + 1])
+        .collect();
+    let full: Vec<IkOutcome> = again.par_iter().map(|&j| solve_pair(j, opts)).collect();
+    for (j, o) in again.into_iter().zip(full) {
+        outs[j] = o;
     }
     outs.chunks_exact(2)
         .zip(&tasks)
