@@ -4,7 +4,7 @@
 //! [`task`] states the conditions (a hole: bit on the collar, axis along the direction; a
 //! laser alignment: axis ∥ laser, laser through the target, bit on the face). [`solver`]
 //! finds the joints, one box-constrained [`step`] at a time inside [`bounds`];
-//! [`reach_proof`] can prove a task out of reach. [`aim`] builds the alignment task of the
+//! [`reach_proof`] can prove a task out of reach. [`mod@aim`] builds the alignment task of the
 //! foundation issue.
 
 pub mod aim;

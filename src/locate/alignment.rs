@@ -22,7 +22,7 @@ pub struct Alignment {
 }
 
 impl Alignment {
-    /// (T_C^L[0,3], T_C^L[1,3]): O_C seen from the laser in the laser frame at θ = 0.
+    /// (`T_C^L[0,3]`, `T_C^L[1,3]`): O_C seen from the laser in the laser frame at θ = 0.
     pub fn offset(&self) -> Vector2<f64> {
         self.carriage_in_laser.translation.vector.xy()
     }

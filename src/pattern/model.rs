@@ -3,7 +3,7 @@
 //! A pattern names its profile and round and lists holes by kind (cut, relief, stoping,
 //! contour, lifter). Directions are written the way the planner thinks of them, either a
 //! unit vector in the face frame {G} or a look-out / look-down at the hole bottom, in mm or
-//! degrees; [`super::resolve`] turns them, once, into unit vectors. Every struct denies
+//! degrees; [`mod@super::resolve`] turns them, once, into unit vectors. Every struct denies
 //! unknown fields so a typo is an error, never a silent default.
 
 use serde::{Deserialize, Serialize};

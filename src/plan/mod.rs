@@ -5,7 +5,7 @@
 //! solves joint targets, [`clearance`] measures how close booms, carriage and rock come
 //! (parry3d), [`sequence`] assigns and orders the holes (search around a Clarabel timing
 //! LP), [`timeline`] times the chosen orders so that no stay or move of one boom comes
-//! too close to the other's. [`pipeline`] runs them in order, [`file`] is the plan file the rig loads, and
+//! too close to the other's. [`pipeline`] runs them in order, [`mod@file`] is the plan file the rig loads, and
 //! [`check`] re-verifies a plan independently of the planner.
 
 pub mod check;

@@ -1,7 +1,7 @@
 //! The rig as data: the two booms' D-H chains, joint ranges, reading calibration, base
 //! offsets, laser-target offsets and the carriage height.
 //!
-//! [`file`] is the RON schema (millimetres and degrees, `deny_unknown_fields`); [`model`] is
+//! [`mod@file`] is the RON schema (millimetres and degrees, `deny_unknown_fields`); [`model`] is
 //! the validated internal model (millimetres and radians) the rest of the core uses;
 //! [`reading`] maps sensor readings to D-H joint variables and back.
 

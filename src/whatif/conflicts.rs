@@ -13,7 +13,7 @@
 //! function; if every point of A moves by at most δ_A, h_A changes by at most δ_A, so the
 //! signed distance (and with it σ) changes by at most δ_A + δ_B. Along the straight joint
 //! path from the nominal q⁰ to the scenario's q no point of a boom's solids moves further
-//! than M = Σ_i R_i |q_i − q⁰_i| ([`MotionBound::travel_mm`], the bound the motion check
+//! than M = Σ_i R_i |q_i − q⁰_i| ([`crate::plan::clearance::motion::MotionBound::travel_mm`], the bound the motion check
 //! rests on). Hence σ(q_L, q_R) ≥ σ(q⁰_L, q⁰_R) − M_L − M_R, and a pair with
 //! σ⁰ − M_L − M_R ≥ 0 keeps its margin. Every other pair, and every pair whose hole has no
 //! nominal configuration on that boom, goes to a second test: the bounding capsules of the

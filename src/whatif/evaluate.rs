@@ -1,5 +1,5 @@
 //! One scenario through every method: sense, locate, plan on the estimate (the scenario
-//! plan of [`super::replan`]), drill on the truth ([`super::drill`]), and summarise the pose
+//! plan of [`mod@super::replan`]), drill on the truth ([`super::drill`]), and summarise the pose
 //! and hole errors, the feasibility and the safe makespan.
 
 use super::conflicts::overlapping_violations;

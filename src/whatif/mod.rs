@@ -6,13 +6,13 @@
 //! sweep visits, each with its own [`rng`] stream; [`sensors`] aims both booms from the true
 //! pose and adds noise; [`method`] names the compared methods; [`context`] holds what a
 //! sweep shares, including the [`nominal`] plan (the full plan once, at a nominal scenario);
-//! [`replan`] makes each scenario's plan from the estimate, warm-started from it, with
+//! [`mod@replan`] makes each scenario's plan from the estimate, warm-started from it, with
 //! [`conflicts`] (boom-to-boom at the holes) and [`transits`] (moves against stays and
 //! moves, decided as the timeline decides them, `plan::clearance::certify`), both pruned
 //! conservatively, and [`retime`] (the nominal timeline's orders timed safely); [`drill`]
-//! drills that plan on the truth by FK ([`execute`] is the plan-free version: design
+//! drills that plan on the truth by FK ([`mod@execute`] is the plan-free version: design
 //! lengths, each hole's own half's boom); [`evaluate`] runs one scenario through every
-//! method; [`sweep`] runs them all in parallel; [`stats`] summarises;
+//! method; [`mod@sweep`] runs them all in parallel; [`stats`] summarises;
 //! [`paper`] reproduces Figs. 11-13. No IO.
 
 pub mod conflicts;

@@ -1,7 +1,7 @@
-//! The nominal plan: the full plan ([`plan::pipeline::plan`]) made once per sweep at the
+//! The nominal plan: the full plan ([`crate::plan::pipeline::plan()`]) made once per sweep at the
 //! nominal scenario ([`super::context::nominal_scenario`]: level, on the centreline, 400 mm
 //! of muck, 5400 mm from a flat face), with the planner knowing the truth. Every scenario
-//! plan ([`super::replan`]) starts from it: its joints warm-start the IK, its boom-to-boom
+//! plan ([`mod@super::replan`]) starts from it: its joints warm-start the IK, its boom-to-boom
 //! slack table lets most pairs be cleared without a distance query, and its safe timeline's
 //! orders are what a scenario re-times (`Planned.timeline.orders`, which the plan file holds;
 //! they need not be the drilling-interval search's).

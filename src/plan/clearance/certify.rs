@@ -14,7 +14,7 @@
 //! 3. the move's swept boxes ([`SweptMove::fine`]) are apart from the standing boxes:
 //!    **clear**;
 //! 4. the bisection below decides, when it can;
-//! 5. when it stopped at a tight end, [`super::tight`] looks there for a configuration that
+//! 5. when it stopped at a tight end, `super::tight` looks there for a configuration that
 //!    breaks the margin, or for an interval the check must sample twice in a row below
 //!    step/2: **conflict** if it finds either;
 //! 6. else [`ClearanceModel::motion_vs_boom`]: a conflict unless it certifies the move clear.
@@ -52,7 +52,7 @@
 //! that end included, above that), so the bisection could only end undecided or on a
 //! configuration that breaks the margin, and the motion check reports a conflict then too.
 //!
-//! Rule 5 ([`super::tight`]) gives the motion check's conflict at a dozen distances or so
+//! Rule 5 (`super::tight`) gives the motion check's conflict at a dozen distances or so
 //! for about nine in ten of such tight pairs on the what-if; only what it leaves open goes
 //! to the check.
 

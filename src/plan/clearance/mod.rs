@@ -2,7 +2,7 @@
 //! carriage, at a configuration and along a move, with parry3d.
 //!
 //! [`geometry`] holds the solids' dimensions and the margins (the rig file's `clearance`
-//! section); [`name`] names the solids; [`solid`] is one convex solid and the signed distance
+//! section); [`name`] names the solids; `solid` is one convex solid and the signed distance
 //! of two (`segment`: segment to segment); [`boom_solids`] places a boom's solids along its D-H chain; [`rock`] is the tunnel
 //! as half-spaces; [`model`] runs the static queries for one carriage pose; [`motion`]
 //! checks a move by conservative sampling in joint space; [`sweep`] boxes solids at a

@@ -139,7 +139,7 @@ impl ClearanceModel {
 
     /// [`Self::boom_to_boom`] when the booms keep the margin. When they do not, the first
     /// pair found breaking it, with a distance no lower than that pair's (its penetration
-    /// depth is not measured, [`Solid::signed_distance_upto`]), not necessarily the closest
+    /// depth is not measured, `Solid::signed_distance_upto`), not necessarily the closest
     /// pair: for tests that only need the sign of the slack, or its value when it is ≥ 0.
     pub fn boom_to_boom_or_breach(&self, a: &PosedBoom, b: &PosedBoom) -> Clearance {
         self.boom_to_boom_or_breach_bounded(a, b, &capsule_bounds_mm(a, b))

@@ -19,7 +19,7 @@
 //!
 //! The bisection only ever concludes clear. It gives up (and the check decides) as soon as a
 //! piece's end has a slack below step/2 + 1e-3 mm (no piece with that end can be cleared),
-//! a piece becomes too short, or it has measured [`MAX_SLACKS`] slacks along the move.
+//! a piece becomes too short, or it has measured `MAX_SLACKS` slacks along the move.
 
 use super::ClearanceError;
 use super::boom_solids::PosedBoom;

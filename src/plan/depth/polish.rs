@@ -11,7 +11,7 @@
 //! inside their bounds, and every fixed length pushing against its bound. Otherwise the
 //! interior-point lengths stand.
 //!
-//! Polish needs the constraints [`super::assemble`] writes: rows L_i ≤ max_i, then
+//! Polish needs the constraints [`mod@super::assemble`] writes: rows L_i ≤ max_i, then
 //! −L_i ≤ −min_i, in one nonnegative cone. A hand-edited problem of another shape is
 //! simply not polished.
 

@@ -97,7 +97,7 @@ pub struct QpSolution {
     pub lengths_mm: Vec<f64>,
     /// The objective, mm² (weighted sum of squared misses and steps).
     pub objective_mm2: f64,
-    /// Whether the active-set polish ([`polish`]) refined the interior-point lengths.
+    /// Whether the active-set polish (`polish`) refined the interior-point lengths.
     pub polished: bool,
     /// Interior-point iterations.
     pub iterations: u32,

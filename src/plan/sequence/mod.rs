@@ -4,7 +4,7 @@
 //!
 //! The stage works on an abstract [`Instance`] (drill times, move times, conflict pairs) that
 //! the planner fills from IK and clearance and that `--dump-problem` writes as JSON.
-//! [`solve`] searches ([`construct`], [`search`], [`orient`]) with candidates timed exactly
+//! [`solve()`] searches ([`construct`], [`search`], [`orient`]) with candidates timed exactly
 //! and fast ([`decode`], [`longest_path`]); Clarabel solves the final timing LP ([`lp`]) as a
 //! cross-check; [`bound`] says how far from optimal the result can be, with conflicts
 //! counted by [`clique`] and [`overlap_lp`]. [`timing`] turns rig

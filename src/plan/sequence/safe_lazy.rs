@@ -8,7 +8,7 @@
 //! are ≤ T*. If T keeps the W-orientation of every pair not yet asked, it satisfies every
 //! edge of the full graph, so T ≥ T* as well: T = T*. Hence the timing asks only the pairs
 //! whose W-orientation T breaks, adds those that clash and solves again, until none is
-//! broken ([`settle`]). A pair known clear never matters; one never asked is W-oriented
+//! broken (`settle`). A pair known clear never matters; one never asked is W-oriented
 //! (flips only touch known conflicts).
 //!
 //! **Flips** go as in [`super::safe`]: conflicts in (left, right) order, each flipped and

@@ -182,7 +182,7 @@ impl SafeCost {
     }
 
     /// Whether no cost with `bad_moves`, `parks_enforced` and finishes at least `least_s`
-    /// can be [`Self::better_than`] `self` (allowing [`BOUND_SLACK_S`] for the rounding of
+    /// can be [`Self::better_than`] `self` (allowing `BOUND_SLACK_S` for the rounding of
     /// the bounds): what lets a screening walk stop early.
     pub fn unbeatable_by(
         &self,

@@ -3,7 +3,7 @@
 //! activity of the other that comes within the boom-to-boom margin
 //! ([`crate::plan::sequence::safe`]).
 //!
-//! Which pairs conflict is [`oracle`]'s: stays against stays exactly (the clearance stage),
+//! Which pairs conflict is `oracle`'s: stays against stays exactly (the clearance stage),
 //! parks against stays and parks exactly; a move against a stay or a park by
 //! [`crate::plan::clearance::certify`] (an end that already clashes, the ends' slacks against
 //! the move's travel bound, the swept boxes, the bisection's certificates and those at its

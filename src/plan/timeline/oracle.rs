@@ -7,7 +7,7 @@
 //! - standing against standing: a hole against a hole is the clearance stage's exact
 //!   boom-to-boom conflict; a park against a hole or a park is the exact distance between
 //!   the two configurations, computed up front;
-//! - a move against standing: [`move_vs_standing`], the rule the what-if applies too: a
+//! - a move against standing: [`crate::plan::clearance::move_vs_standing`], the rule the what-if applies too: a
 //!   conflict when an end of the move already clashes; clear when the ends' slacks add up to
 //!   the move's travel bound M, or when the move's swept boxes are a margin away from the
 //!   standing configuration's boxes; else certificates from a bisection of the move that
