@@ -142,10 +142,9 @@ pub fn retime(
             .collect(),
         park: (&park[k].0, &park[k].1),
     });
-    let acts = [chains[0].activities(), chains[1].activities()];
     let timed = match inp.pairs {
         Pairs::Needed => time_needed(inp, &chains, rounds, &holes_apart)?,
-        Pairs::All => time_all(inp, &chains, &orders, rounds, &holes_apart, acts)?,
+        Pairs::All => time_all(inp, &chains, &orders, rounds, &holes_apart)?,
     };
     let Timed {
         conflicts,
@@ -233,8 +232,8 @@ fn time_all(
     orders: &[Vec<usize>; 2],
     rounds: [BoomRound; 2],
     holes_apart: &HoleConflicts,
-    acts: [usize; 2],
 ) -> Result<Timed, ReplanError> {
+    let acts = [chains[0].activities(), chains[1].activities()];
     let found = transit_conflicts(inp.model, rounds, holes_apart, inp.step_mm, inp.pruning)?;
     let mut conflicts = found.hard;
     let position = |k: usize, h: usize| orders[k].iter().position(|&x| x == h);

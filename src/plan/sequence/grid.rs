@@ -344,8 +344,14 @@ impl Finishable {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
+
+    /// A cheap deterministic hash of (seed, x, y) in [0, 1), for random grids.
+    pub(crate) fn unit(seed: u64, x: usize, y: usize) -> f64 {
+        let h = (seed ^ ((x as u64) << 32 | y as u64)).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        (h >> 11) as f64 / (1u64 << 53) as f64
+    }
 
     fn chain(holes: usize) -> BoomChain {
         BoomChain {
@@ -401,10 +407,7 @@ mod tests {
         ) {
             let chains = [chain(holes.0), chain(holes.1)];
             // A cheap deterministic hash of the cell decides whether it clashes.
-            let mut t = ConflictTable::from_fn(&chains, |a, b| {
-                let h = (seed ^ ((a as u64) << 32 | b as u64)).wrapping_mul(0x9e37_79b9_7f4a_7c15);
-                ((h >> 11) as f64 / (1u64 << 53) as f64) < density
-            });
+            let mut t = ConflictTable::from_fn(&chains, |a, b| unit(seed, a, b) < density);
             t.enforce_parks = enforce;
             let last = [chains[0].activities() - 1, chains[1].activities() - 1];
             let eager = Finishable::new(&t, last);

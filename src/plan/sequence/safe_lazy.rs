@@ -299,11 +299,10 @@ fn time<C: Cells>(
             g2.orient(id, &c, o);
             stats.flips.0 += 1;
             new.clear();
-            // The trial's orientation, so that settling reads it; put back if not kept.
-            tm.left_first[id] = o;
             match settle(&mut g2, k, &mut tm, &mut new) {
                 Ok(t) if cost(chains, &t).better_than(&current) => {
                     g = g2;
+                    tm.left_first[id] = o;
                     current = cost(chains, &t);
                     times = t;
                     stats.flips.1 += 1;
@@ -313,7 +312,7 @@ fn time<C: Cells>(
                 Ok(_) | Err(Unsettled::Cycle) => {}
                 Err(u) => return Err(bug(u)),
             }
-            tm.left_first[id] = !o;
+            // Not kept: the conflicts the trial found go into the kept graph, W-oriented.
             for &n in &new {
                 orient(&mut g, &k.found[n], n, tm.left_first[n]).map_err(bug)?;
             }
@@ -336,13 +335,8 @@ fn time<C: Cells>(
 mod tests {
     use super::*;
     use crate::plan::sequence::grid::ConflictTable;
+    use crate::plan::sequence::grid::tests::unit;
     use crate::plan::sequence::safe::{SafeInput, safe_timing};
-
-    /// A cheap deterministic hash of (seed, x, y) in [0, 1).
-    fn unit(seed: u64, x: usize, y: usize) -> f64 {
-        let h = (seed ^ ((x as u64) << 32 | y as u64)).wrapping_mul(0x9e37_79b9_7f4a_7c15);
-        (h >> 11) as f64 / (1u64 << 53) as f64
-    }
 
     fn chain(seed: u64, boom: usize, holes: usize) -> BoomChain {
         // Few distinct durations, so that ties (and binding conflicts) are common.
