@@ -189,6 +189,16 @@ impl LazyFinishable {
         }
     }
 
+    /// Forgets every answer, for chains whose last activities are `last`: the same as
+    /// [`Self::new`], keeping the buffers.
+    pub fn reset(&mut self, last: [usize; BOOMS], enforce_parks: bool) {
+        self.n = [last[0] / 2 + 1, last[1] / 2 + 1];
+        self.memo.clear();
+        self.memo.resize(self.n[0] * self.n[1], UNSEEN);
+        self.enforce_parks = enforce_parks;
+        self.stack.clear();
+    }
+
     /// The answer for standing cell (ia, ib) where it needs no search, kept: what `cells`
     /// knows; else not finishable if its configurations clash, finishable if it is the
     /// final cell; else unseen.

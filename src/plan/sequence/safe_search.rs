@@ -41,10 +41,10 @@ use super::events::BoomChain;
 use super::grid::{Cells, ConflictTable};
 use super::model::{BOOMS, Problem};
 use super::search::near_lists;
-use super::walk::{WalkEnd, walk_cells_until};
+use super::walk::{WalkScratch, Walked, walk_cells_until_in};
 
 mod candidates;
-use candidates::candidates;
+use candidates::Candidates;
 
 const EPS_S: f64 = 1e-9;
 /// Allowance for the rounding of a screening walk's lower bounds (sums in another order than
@@ -240,28 +240,35 @@ impl SafeCost {
 /// The walk's cost of `chains` under `table`: with the parks enforced if the round can be
 /// finished that way, else without (and `table.enforce_parks` set to whether they were).
 pub fn walk_cost(chains: &[BoomChain; BOOMS], table: &mut ConflictTable) -> SafeCost {
-    let cost = walk_cost_cells(chains, &mut &*table);
+    let cost = walk_cost_cells(chains, &mut &*table, &mut WalkScratch::default());
     table.enforce_parks = cost.parks_enforced;
     cost
 }
 
-/// [`walk_cost`] with the cells asked of `cells` as the walk needs them.
-pub fn walk_cost_cells(chains: &[BoomChain; BOOMS], cells: &mut impl Cells) -> SafeCost {
-    walk_cost_until(chains, cells, |_, _| false).unwrap_or(SafeCost::NONE)
+/// [`walk_cost`] with the cells asked of `cells` as the walk needs them, walked in
+/// `scratch`.
+pub fn walk_cost_cells(
+    chains: &[BoomChain; BOOMS],
+    cells: &mut impl Cells,
+    scratch: &mut WalkScratch,
+) -> SafeCost {
+    walk_cost_until(chains, cells, |_, _| false, scratch).unwrap_or(SafeCost::NONE)
 }
 
 /// Whether the walk's cost of `chains` (with `bad_moves`) is [`SafeCost::better_than`]
 /// `incumbent`, each walk stopped as soon as it cannot be ([`SafeCost::unbeatable_by`]):
-/// the same verdict as comparing [`walk_cost_cells`]'s cost, for less walking.
+/// the same verdict as comparing [`walk_cost_cells`]'s cost, for less walking. Walked in
+/// `scratch`.
 pub fn walk_beats(
     chains: &[BoomChain; BOOMS],
     cells: &mut impl Cells,
     bad_moves: usize,
     incumbent: &SafeCost,
+    scratch: &mut WalkScratch,
 ) -> bool {
     let stop =
         |enforce: bool, least: [f64; BOOMS]| incumbent.unbeatable_by(bad_moves, enforce, least);
-    walk_cost_until(chains, cells, stop).is_some_and(|mut c| {
+    walk_cost_until(chains, cells, stop, scratch).is_some_and(|mut c| {
         c.bad_moves = bad_moves;
         c.better_than(incumbent)
     })
@@ -273,13 +280,16 @@ fn walk_cost_until(
     chains: &[BoomChain; BOOMS],
     cells: &mut impl Cells,
     mut stop: impl FnMut(bool, [f64; BOOMS]) -> bool,
+    scratch: &mut WalkScratch,
 ) -> Option<SafeCost> {
     for enforce in [true, false] {
-        let times = match walk_cells_until(chains, cells, enforce, |least| stop(enforce, least)) {
-            WalkEnd::Times(times) => times,
-            WalkEnd::Stopped => return None,
-            WalkEnd::Unfinishable => continue,
-        };
+        let stop = |least| stop(enforce, least);
+        match walk_cells_until_in(chains, cells, enforce, stop, scratch) {
+            Walked::Finished => {}
+            Walked::Stopped => return None,
+            Walked::Unfinishable => continue,
+        }
+        let times = scratch.times();
         let finish_s: [f64; BOOMS] = std::array::from_fn(|k| {
             let m = chains[k].holes();
             if m == 0 {
@@ -374,7 +384,7 @@ pub fn improve_safe<C: ChainConflicts>(
         stats.passes += 1;
         let mut improved = false;
         for h in 0..p.n {
-            for cand in candidates(p, orders, &near, h, limits.segment_max) {
+            for cand in Candidates::new(p, orders, &near, h, limits.segment_max) {
                 if stats.evaluations >= limits.max_evaluations || stats.cells >= limits.max_cells {
                     stats.stopped_by_limit = true;
                     return Ok((best, stats));

@@ -103,7 +103,7 @@ proptest::proptest! {
             unit(5000 + ((a as u64) << 20 | b as u64)) < density
         });
         table.enforce_parks = enforce;
-        let mut full = walk_cost_cells(&chains, &mut &table);
+        let mut full = walk_cost_cells(&chains, &mut &table, &mut WalkScratch::default());
         full.bad_moves = bad;
         let incumbent = SafeCost {
             bad_moves: inc_bad,
@@ -115,8 +115,47 @@ proptest::proptest! {
             ],
         };
         proptest::prop_assert_eq!(
-            walk_beats(&chains, &mut &table, bad, &incumbent),
+            walk_beats(&chains, &mut &table, bad, &incumbent, &mut WalkScratch::default()),
             full.better_than(&incumbent)
         );
+    }
+}
+
+proptest::proptest! {
+    /// A scratch kept from walk to walk (rounds of other sizes, other tables, the screening
+    /// stopped or not) gives every walk the cost a fresh one gives.
+    #[test]
+    fn a_reused_walk_scratch_changes_no_cost(
+        rounds in proptest::collection::vec((0usize..7, 0usize..7, 0.0f64..0.5), 1..6),
+        seed in 0u64..u64::MAX,
+    ) {
+        let unit = |i: u64| {
+            let h = (seed ^ i).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+            (h >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut kept = WalkScratch::default();
+        for (r, &(left, right, density)) in rounds.iter().enumerate() {
+            let salt = 1_000_000 * r as u64;
+            let chain = |k: u64, m: usize| BoomChain {
+                drill_s: (0..m as u64).map(|i| 50.0 + 50.0 * unit(salt + 100 * k + i)).collect(),
+                transit_s: if m == 0 {
+                    Vec::new()
+                } else {
+                    (0..=m as u64).map(|i| 5.0 + 20.0 * unit(salt + 1000 + 100 * k + i)).collect()
+                },
+            };
+            let chains = [chain(0, left), chain(1, right)];
+            let table = ConflictTable::from_fn(&chains, |a, b| {
+                unit(salt + 5000 + ((a as u64) << 20 | b as u64)) < density
+            });
+            let fresh = walk_cost_cells(&chains, &mut &table, &mut WalkScratch::default());
+            let reused = walk_cost_cells(&chains, &mut &table, &mut kept);
+            proptest::prop_assert_eq!(reused, fresh);
+            // A screening walk against a slightly better incumbent stops early, leaving the
+            // scratch half used for the next round.
+            let mut incumbent = fresh;
+            incumbent.makespan_s -= 1.0;
+            walk_beats(&chains, &mut &table, 0, &incumbent, &mut kept);
+        }
     }
 }

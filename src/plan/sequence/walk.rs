@@ -65,6 +65,47 @@ pub enum WalkEnd {
     Stopped,
 }
 
+/// How [`walk_cells_until_in`] ended; when [`Walked::Finished`], the times are
+/// [`WalkScratch::times`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Walked {
+    /// Both booms are back at their final parks.
+    Finished,
+    /// The round cannot be finished from the start.
+    Unfinishable,
+    /// `stop` said so.
+    Stopped,
+}
+
+/// What a walk works in, kept from one walk to the next so that a search that walks many
+/// candidates does not allocate and zero its buffers each time. Nothing carries over: every
+/// walk starts from a reset.
+#[derive(Debug, Clone)]
+pub struct WalkScratch {
+    /// Per boom: its moves and drilling from transit i to the end of its last hole.
+    rest: [Vec<f64>; BOOMS],
+    /// Per boom and activity: when it started (valid up to the activity the boom stands at).
+    start: [Vec<f64>; BOOMS],
+    finishable: LazyFinishable,
+}
+
+impl Default for WalkScratch {
+    fn default() -> Self {
+        WalkScratch {
+            rest: [Vec::new(), Vec::new()],
+            start: [Vec::new(), Vec::new()],
+            finishable: LazyFinishable::new([0, 0], true),
+        }
+    }
+}
+
+impl WalkScratch {
+    /// The last finished walk's start times, per boom and activity.
+    pub fn times(&self) -> &[Vec<f64>; BOOMS] {
+        &self.start
+    }
+}
+
 /// [`walk_cells`], asking `stop` before the first step and after every step with a lower
 /// bound on when each boom will end its last hole (its current activity's start, plus the
 /// drilling and moves still ahead of it without waits: the walk only adds waits), and
@@ -73,22 +114,46 @@ pub fn walk_cells_until<C: Cells>(
     chains: &[BoomChain; BOOMS],
     cells: &mut C,
     enforce_parks: bool,
-    mut stop: impl FnMut([f64; BOOMS]) -> bool,
+    stop: impl FnMut([f64; BOOMS]) -> bool,
 ) -> WalkEnd {
+    let mut scratch = WalkScratch::default();
+    match walk_cells_until_in(chains, cells, enforce_parks, stop, &mut scratch) {
+        Walked::Finished => WalkEnd::Times(scratch.start),
+        Walked::Unfinishable => WalkEnd::Unfinishable,
+        Walked::Stopped => WalkEnd::Stopped,
+    }
+}
+
+/// [`walk_cells_until`] in `scratch`, which holds the times when it has
+/// [`Walked::Finished`]: the same walk, with buffers reused.
+pub fn walk_cells_until_in<C: Cells>(
+    chains: &[BoomChain; BOOMS],
+    cells: &mut C,
+    enforce_parks: bool,
+    mut stop: impl FnMut([f64; BOOMS]) -> bool,
+    scratch: &mut WalkScratch,
+) -> Walked {
     let acts = [chains[0].activities(), chains[1].activities()];
-    // rest[k][i]: boom k's moves and drilling from transit i to the end of its last hole.
-    let rest: [Vec<f64>; BOOMS] = std::array::from_fn(|k| {
+    let WalkScratch {
+        rest,
+        start,
+        finishable,
+    } = scratch;
+    for (k, r) in rest.iter_mut().enumerate() {
         let c = &chains[k];
-        let mut r = vec![0.0; c.holes() + 1];
+        r.clear();
+        r.resize(c.holes() + 1, 0.0);
         for i in (0..c.holes()).rev() {
             r[i] = r[i + 1] + c.transit_s[i] + c.drill_s[i];
         }
-        r
-    });
+    }
+    for (k, s) in start.iter_mut().enumerate() {
+        s.clear();
+        s.resize(acts[k], 0.0);
+    }
     let last = [acts[0] - 1, acts[1] - 1];
     let mut cur = [0usize; BOOMS];
-    let mut start: [Vec<f64>; BOOMS] = [vec![0.0; acts[0]], vec![0.0; acts[1]]];
-    let mut finishable = LazyFinishable::new(last, enforce_parks);
+    finishable.reset(last, enforce_parks);
     // Activity x of boom k against activity y of the other boom.
     let clash = |cells: &mut C, k: usize, x: usize, y: usize| {
         if k == 0 {
@@ -99,10 +164,10 @@ pub fn walk_cells_until<C: Cells>(
     };
     // A walk that cannot win even without waits need not look for a way to finish.
     if stop(std::array::from_fn(|k| rest[k][0])) {
-        return WalkEnd::Stopped;
+        return Walked::Stopped;
     }
     if !finishable.at_start(cells) {
-        return WalkEnd::Unfinishable;
+        return Walked::Unfinishable;
     }
     while cur[0] < last[0] || cur[1] < last[1] {
         // Each boom's unblocked step and when it could start.
@@ -161,7 +226,7 @@ pub fn walk_cells_until<C: Cells>(
         });
         // A finishable state always has a step into one; this only guards the invariant.
         let Some((t, k)) = best else {
-            return WalkEnd::Unfinishable;
+            return Walked::Unfinishable;
         };
         let j = cur[k];
         start[k][j + 1] = t;
@@ -170,10 +235,10 @@ pub fn walk_cells_until<C: Cells>(
         if stop(std::array::from_fn(|k| {
             least_end(&chains[k], &rest[k], cur[k], &start[k])
         })) {
-            return WalkEnd::Stopped;
+            return Walked::Stopped;
         }
     }
-    WalkEnd::Times(start)
+    Walked::Finished
 }
 
 /// The least end of `chain`'s last hole with the boom standing at activity `j` (started at

@@ -32,6 +32,7 @@ use super::super::sequence::events::{Activity, BoomChain};
 use super::super::sequence::grid::{ConflictTable, LazyFinishable};
 use super::super::sequence::model::BOOMS;
 use super::super::sequence::safe_search::{ChainConflicts, SafeCost, walk_beats, walk_cost_cells};
+use super::super::sequence::walk::WalkScratch;
 use super::super::targets::Target;
 use crate::rig::{JointVector, Side};
 
@@ -101,6 +102,8 @@ pub(crate) struct ActivityClearance<'a> {
     /// Whether candidates take the finishability of the corner they share with the
     /// incumbent from the incumbent (the same answers, for less work).
     pub reuse_incumbent: bool,
+    /// The walks' buffers, kept from candidate to candidate.
+    scratch: WalkScratch,
 }
 
 const UNKNOWN: u8 = 0;
@@ -180,6 +183,7 @@ impl<'a> ActivityClearance<'a> {
             settled: 0,
             incumbent: None,
             reuse_incumbent: true,
+            scratch: WalkScratch::default(),
         })
     }
 
@@ -382,12 +386,13 @@ impl<'a> ActivityClearance<'a> {
         orders: &[Vec<usize>; BOOMS],
         chains: &[BoomChain; BOOMS],
         exact: bool,
-        walk: impl FnOnce(&mut View<'_, '_>, usize) -> R,
+        walk: impl FnOnce(&mut View<'_, '_>, usize, &mut WalkScratch) -> R,
     ) -> Result<R, PlanError> {
         let spots = self.chain_spots(orders, chains, exact)?;
         let bad_moves = self.bad_moves(orders);
         let codes = codes(spots);
         let mut incumbent = self.incumbent.take();
+        let mut scratch = std::mem::take(&mut self.scratch);
         let corner = incumbent.as_mut().and_then(|incumbent| {
             let from = incumbent.corner(orders)?;
             Some(Corner { incumbent, from })
@@ -398,8 +403,9 @@ impl<'a> ActivityClearance<'a> {
             last: [chains[0].activities() - 1, chains[1].activities() - 1],
             corner,
         };
-        let out = walk(&mut view, bad_moves);
+        let out = walk(&mut view, bad_moves, &mut scratch);
         self.incumbent = incumbent;
+        self.scratch = scratch;
         Ok(out)
     }
 
@@ -437,8 +443,8 @@ impl ChainConflicts for ActivityClearance<'_> {
         chains: &[BoomChain; BOOMS],
         exact: bool,
     ) -> Result<SafeCost, PlanError> {
-        self.walk_with(orders, chains, exact, |view, bad_moves| {
-            let mut cost = walk_cost_cells(chains, view);
+        self.walk_with(orders, chains, exact, |view, bad_moves, scratch| {
+            let mut cost = walk_cost_cells(chains, view, scratch);
             cost.bad_moves = bad_moves;
             cost
         })
@@ -451,8 +457,8 @@ impl ChainConflicts for ActivityClearance<'_> {
         chains: &[BoomChain; BOOMS],
         incumbent: &SafeCost,
     ) -> Result<bool, PlanError> {
-        self.walk_with(orders, chains, false, |view, bad_moves| {
-            walk_beats(chains, view, bad_moves, incumbent)
+        self.walk_with(orders, chains, false, |view, bad_moves, scratch| {
+            walk_beats(chains, view, bad_moves, incumbent, scratch)
         })
     }
 
