@@ -378,8 +378,8 @@ fn plan_and_search(
 #[test]
 fn the_timeline_search_takes_the_same_path_without_reusing_the_incumbents_grid() {
     // Candidates take finishability in the corner they share with the incumbent from the
-    // incumbent's grid; with that off, every search must go the same way, candidate for
-    // candidate, to the same plan.
+    // incumbent's grid, and replay the first steps of its walk that are theirs; with that
+    // off, every search must go the same way, candidate for candidate, to the same plan.
     let dir = tempfile::tempdir().unwrap();
     let reuse = rig_with_planning(&dir, "reuse.ron", "(search: (timeline_reuse: true))");
     let fresh = rig_with_planning(&dir, "fresh.ron", "(search: (timeline_reuse: false))");

@@ -41,7 +41,7 @@ use super::events::BoomChain;
 use super::grid::{Cells, ConflictTable};
 use super::model::{BOOMS, Problem};
 use super::search::near_lists;
-use super::walk::{WalkScratch, Walked, walk_cells_until_in};
+use super::walk::{Resume, WalkScratch, Walked, walk_cells_until_in};
 
 mod candidates;
 use candidates::Candidates;
@@ -240,35 +240,37 @@ impl SafeCost {
 /// The walk's cost of `chains` under `table`: with the parks enforced if the round can be
 /// finished that way, else without (and `table.enforce_parks` set to whether they were).
 pub fn walk_cost(chains: &[BoomChain; BOOMS], table: &mut ConflictTable) -> SafeCost {
-    let cost = walk_cost_cells(chains, &mut &*table, &mut WalkScratch::default());
+    let cost = walk_cost_cells(chains, &mut &*table, None, &mut WalkScratch::default());
     table.enforce_parks = cost.parks_enforced;
     cost
 }
 
 /// [`walk_cost`] with the cells asked of `cells` as the walk needs them, walked in
-/// `scratch`.
+/// `scratch`, replaying the steps of `resume` where they are the walk's.
 pub fn walk_cost_cells(
     chains: &[BoomChain; BOOMS],
     cells: &mut impl Cells,
+    resume: Option<Resume<'_>>,
     scratch: &mut WalkScratch,
 ) -> SafeCost {
-    walk_cost_until(chains, cells, |_, _| false, scratch).unwrap_or(SafeCost::NONE)
+    walk_cost_until(chains, cells, |_, _| false, resume, scratch).unwrap_or(SafeCost::NONE)
 }
 
 /// Whether the walk's cost of `chains` (with `bad_moves`) is [`SafeCost::better_than`]
 /// `incumbent`, each walk stopped as soon as it cannot be ([`SafeCost::unbeatable_by`]):
 /// the same verdict as comparing [`walk_cost_cells`]'s cost, for less walking. Walked in
-/// `scratch`.
+/// `scratch`, replaying the steps of `resume` where they are the walk's.
 pub fn walk_beats(
     chains: &[BoomChain; BOOMS],
     cells: &mut impl Cells,
     bad_moves: usize,
     incumbent: &SafeCost,
+    resume: Option<Resume<'_>>,
     scratch: &mut WalkScratch,
 ) -> bool {
     let stop =
         |enforce: bool, least: [f64; BOOMS]| incumbent.unbeatable_by(bad_moves, enforce, least);
-    walk_cost_until(chains, cells, stop, scratch).is_some_and(|mut c| {
+    walk_cost_until(chains, cells, stop, resume, scratch).is_some_and(|mut c| {
         c.bad_moves = bad_moves;
         c.better_than(incumbent)
     })
@@ -280,11 +282,12 @@ fn walk_cost_until(
     chains: &[BoomChain; BOOMS],
     cells: &mut impl Cells,
     mut stop: impl FnMut(bool, [f64; BOOMS]) -> bool,
+    resume: Option<Resume<'_>>,
     scratch: &mut WalkScratch,
 ) -> Option<SafeCost> {
     for enforce in [true, false] {
         let stop = |least| stop(enforce, least);
-        match walk_cells_until_in(chains, cells, enforce, stop, scratch) {
+        match walk_cells_until_in(chains, cells, enforce, stop, resume, scratch) {
             Walked::Finished => {}
             Walked::Stopped => return None,
             Walked::Unfinishable => continue,

@@ -103,7 +103,7 @@ proptest::proptest! {
             unit(5000 + ((a as u64) << 20 | b as u64)) < density
         });
         table.enforce_parks = enforce;
-        let mut full = walk_cost_cells(&chains, &mut &table, &mut WalkScratch::default());
+        let mut full = walk_cost_cells(&chains, &mut &table, None, &mut WalkScratch::default());
         full.bad_moves = bad;
         let incumbent = SafeCost {
             bad_moves: inc_bad,
@@ -115,7 +115,7 @@ proptest::proptest! {
             ],
         };
         proptest::prop_assert_eq!(
-            walk_beats(&chains, &mut &table, bad, &incumbent, &mut WalkScratch::default()),
+            walk_beats(&chains, &mut &table, bad, &incumbent, None, &mut WalkScratch::default()),
             full.better_than(&incumbent)
         );
     }
@@ -148,14 +148,154 @@ proptest::proptest! {
             let table = ConflictTable::from_fn(&chains, |a, b| {
                 unit(salt + 5000 + ((a as u64) << 20 | b as u64)) < density
             });
-            let fresh = walk_cost_cells(&chains, &mut &table, &mut WalkScratch::default());
-            let reused = walk_cost_cells(&chains, &mut &table, &mut kept);
+            let fresh = walk_cost_cells(&chains, &mut &table, None, &mut WalkScratch::default());
+            let reused = walk_cost_cells(&chains, &mut &table, None, &mut kept);
             proptest::prop_assert_eq!(reused, fresh);
             // A screening walk against a slightly better incumbent stops early, leaving the
             // scratch half used for the next round.
             let mut incumbent = fresh;
             incumbent.makespan_s -= 1.0;
-            walk_beats(&chains, &mut &table, 0, &incumbent, &mut kept);
+            walk_beats(&chains, &mut &table, 0, &incumbent, None, &mut kept);
         }
     }
+}
+
+/// A round of labelled holes, each boom's order a list of labels (label `PARK` is the
+/// park): drill and move times and every clash are functions of what the activities are,
+/// so two rounds whose orders share a prefix share those activities' cells and times.
+mod labelled {
+    use super::*;
+
+    pub const PARK: usize = usize::MAX;
+
+    pub fn unit(seed: u64, i: u64) -> f64 {
+        let h = (seed ^ i).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        (h >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    /// What activity j of boom k's order is: (from, to), equal for a stay.
+    fn what(order: &[usize], j: usize) -> (usize, usize) {
+        let spot = |i: usize| if i < order.len() { order[i] } else { PARK };
+        if j % 2 == 0 {
+            let s = if j == 0 { PARK } else { spot(j / 2 - 1) };
+            (s, s)
+        } else {
+            let i = j / 2;
+            (if i == 0 { PARK } else { order[i - 1] }, spot(i))
+        }
+    }
+
+    fn key(k: usize, (a, b): (usize, usize)) -> u64 {
+        let f = |x: usize| if x == PARK { 999 } else { x as u64 };
+        (k as u64) << 40 | f(a) << 20 | f(b)
+    }
+
+    pub fn chains(seed: u64, orders: &[Vec<usize>; BOOMS]) -> [BoomChain; BOOMS] {
+        std::array::from_fn(|k| {
+            let o = &orders[k];
+            let m = o.len();
+            BoomChain {
+                drill_s: o
+                    .iter()
+                    .map(|&h| 50.0 + 50.0 * unit(seed, key(k, (h, h))))
+                    .collect(),
+                transit_s: if m == 0 {
+                    Vec::new()
+                } else {
+                    (0..=m)
+                        .map(|i| 5.0 + 20.0 * unit(seed ^ 77, key(k, what(o, 2 * i + 1))))
+                        .collect()
+                },
+            }
+        })
+    }
+
+    pub fn table(seed: u64, orders: &[Vec<usize>; BOOMS], density: f64) -> ConflictTable {
+        let chains = chains(seed, orders);
+        ConflictTable::from_fn(&chains, |a, b| {
+            let (x, y) = (key(0, what(&orders[0], a)), key(1, what(&orders[1], b)));
+            unit(seed ^ 5555, x.wrapping_mul(31) ^ y) < density
+        })
+    }
+}
+
+proptest::proptest! {
+    /// A walk that replays the first steps of an incumbent's walk (the steps its chains
+    /// share, [`WalkPath::shared_steps`]) finds the cost, and the screening verdict, of the
+    /// walk from the start, for candidates that keep a prefix of each boom's order and
+    /// change the rest.
+    #[test]
+    fn a_walk_resumed_from_the_incumbents_path_is_the_walk_from_the_start(
+        sizes in (0usize..7, 0usize..7),
+        keep in (0usize..8, 0usize..8),
+        new_sizes in (0usize..4, 0usize..4),
+        density in 0.0f64..0.4,
+        seed in 0u64..u64::MAX,
+        shift in proptest::sample::select(vec![-5.0, 0.0, 5.0]),
+    ) {
+        use crate::plan::sequence::walk::first_differing;
+        use labelled::*;
+        let own: [Vec<usize>; BOOMS] = [(0..sizes.0).collect(), (10..10 + sizes.1).collect()];
+        // Each boom keeps a prefix of its order and appends other holes (shuffled labels).
+        let cand: [Vec<usize>; BOOMS] = std::array::from_fn(|k| {
+            let keep = [keep.0, keep.1][k].min(own[k].len());
+            let extra = [new_sizes.0, new_sizes.1][k];
+            let mut o = own[k][..keep].to_vec();
+            let mut rest: Vec<usize> = (20 * (k + 1)..20 * (k + 1) + extra)
+                .chain(own[k][keep..].iter().copied())
+                .collect();
+            rest.sort_by(|&a, &b| unit(seed, a as u64).total_cmp(&unit(seed, b as u64)));
+            o.extend(rest);
+            o
+        });
+        let (own_chains, cand_chains) = (chains(seed, &own), chains(seed, &cand));
+        let (own_table, cand_table) = (table(seed, &own, density), table(seed, &cand, density));
+        let mut scratch = WalkScratch::default();
+        let inc = walk_cost_cells(&own_chains, &mut &own_table, None, &mut scratch);
+        proptest::prop_assume!(inc.makespan_s.is_finite());
+        let path = scratch.path(inc.parks_enforced);
+        let resume = Resume { path: &path, steps: path.shared_steps(first_differing(&cand, &own)) };
+        let full = walk_cost_cells(&cand_chains, &mut &cand_table, None, &mut WalkScratch::default());
+        let resumed = walk_cost_cells(&cand_chains, &mut &cand_table, Some(resume), &mut scratch);
+        proptest::prop_assert_eq!(resumed, full);
+        let mut incumbent = full;
+        incumbent.makespan_s = if full.makespan_s.is_finite() { full.makespan_s + shift } else { 1e4 };
+        incumbent.finish_s = [incumbent.makespan_s; BOOMS];
+        proptest::prop_assert_eq!(
+            walk_beats(&cand_chains, &mut &cand_table, 0, &incumbent, Some(resume), &mut scratch),
+            walk_beats(&cand_chains, &mut &cand_table, 0, &incumbent, None, &mut WalkScratch::default())
+        );
+    }
+}
+
+#[test]
+fn a_resume_state_the_candidate_cannot_finish_from_is_walked_from_the_start() {
+    use crate::plan::sequence::walk::first_differing;
+    // Both rounds: left holes 1 then 2 (candidate: 5), right holes 3 then 4 (candidate: 6).
+    // Right's move out of park clashes with the left boom at its first hole (cell (2, 1)),
+    // in both. The incumbent's walk steps the left boom first; the candidate's second left
+    // move clashes with the right boom at park (cell (3, 0)), so after that first step
+    // neither boom could go on: its walk must step the right boom first instead.
+    let own = [vec![1, 2], vec![3, 4]];
+    let cand = [vec![1, 5], vec![3, 6]];
+    let chain = || BoomChain {
+        drill_s: vec![10.0; 2],
+        transit_s: vec![1.0; 3],
+    };
+    let chains = [chain(), chain()];
+    let own_table = ConflictTable::from_fn(&chains, |a, b| (a, b) == (2, 1));
+    let cand_table = ConflictTable::from_fn(&chains, |a, b| matches!((a, b), (2, 1) | (3, 0)));
+    let mut scratch = WalkScratch::default();
+    let inc = walk_cost_cells(&chains, &mut &own_table, None, &mut scratch);
+    assert!(inc.parks_enforced);
+    let path = scratch.path(true);
+    let steps = path.shared_steps(first_differing(&cand, &own));
+    assert_eq!(steps, 1, "only the first step is shared");
+    let full = walk_cost_cells(&chains, &mut &cand_table, None, &mut WalkScratch::default());
+    assert!(full.parks_enforced && full.makespan_s.is_finite());
+    let resume = Resume { path: &path, steps };
+    assert_eq!(
+        walk_cost_cells(&chains, &mut &cand_table, Some(resume), &mut scratch),
+        full
+    );
 }

@@ -47,10 +47,12 @@ pub struct SearchSettings {
     /// Progress-grid cells the safe-timeline search may time, summed over its candidates
     /// (a round of m and m' holes costs (2m + 3)(2m' + 3) per candidate). Default 60 000 000.
     pub timeline_cells: u64,
-    /// Whether the safe-timeline search's candidates take whether their round can still be
-    /// finished, in the corner of the progress grid they share with the incumbent, from the
-    /// incumbent's grid (the same answers, found once). Default true; false only to check
-    /// that it changes nothing.
+    /// Whether the safe-timeline search's candidates reuse what timing the incumbent found:
+    /// whether their round can still be finished, in the corner of the progress grid they
+    /// share with the incumbent (the same answers, found once), and the first steps of the
+    /// incumbent's walk, replayed where the candidate's orders are the incumbent's
+    /// ([`super::walk::WalkPath`]). Default true; false only to check that it changes
+    /// nothing.
     pub timeline_reuse: bool,
 }
 

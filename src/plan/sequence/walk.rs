@@ -79,7 +79,7 @@ pub enum Walked {
 
 /// What a walk works in, kept from one walk to the next so that a search that walks many
 /// candidates does not allocate and zero its buffers each time. Nothing carries over: every
-/// walk starts from a reset.
+/// walk starts from a reset. It also records the walk's path, for [`WalkPath`].
 #[derive(Debug, Clone)]
 pub struct WalkScratch {
     /// Per boom: its moves and drilling from transit i to the end of its last hole.
@@ -87,6 +87,11 @@ pub struct WalkScratch {
     /// Per boom and activity: when it started (valid up to the activity the boom stands at).
     start: [Vec<f64>; BOOMS],
     finishable: LazyFinishable,
+    /// The state before each step, and after the last.
+    states: Vec<[u32; BOOMS]>,
+    /// The first step at which a step was passed over because its state cannot be finished
+    /// (`usize::MAX` if none).
+    first_pass_over: usize,
 }
 
 impl Default for WalkScratch {
@@ -95,6 +100,8 @@ impl Default for WalkScratch {
             rest: [Vec::new(), Vec::new()],
             start: [Vec::new(), Vec::new()],
             finishable: LazyFinishable::new([0, 0], true),
+            states: Vec::new(),
+            first_pass_over: usize::MAX,
         }
     }
 }
@@ -104,6 +111,83 @@ impl WalkScratch {
     pub fn times(&self) -> &[Vec<f64>; BOOMS] {
         &self.start
     }
+
+    /// The last walk's path, if it [`Walked::Finished`] with `enforce_parks` as given.
+    pub fn path(&self, enforce_parks: bool) -> WalkPath {
+        WalkPath {
+            enforce_parks,
+            states: self.states.clone(),
+            first_pass_over: self.first_pass_over,
+            start: self.start.clone(),
+        }
+    }
+}
+
+/// The path of a finished walk: the states it stood in, step by step, and its times. A walk
+/// of other chains whose activities are the same up to some point can replay its first
+/// steps instead of walking them ([`Resume`]).
+///
+/// **Why a replay is the same walk.** A step taken from state (a, b) is decided by the
+/// cells of rows up to a + 2 and columns up to b + 2 (the steps' transits and stays
+/// against where the other boom stands and has stood), by those activities' durations, and
+/// by whether the state each step leads to can be finished. Where both chains' activities
+/// are the path's, the cells and durations are too. Finishability is not (it looks ahead,
+/// into activities that differ), but the replay only covers steps where the earliest step
+/// was taken, none passed over as unfinishable, and the walk that resumes first makes sure
+/// that the state it resumes in can be finished: then so can every state the replayed
+/// steps led to, since each leads to the next by a step that is not blocked. So the replayed
+/// steps are the ones the walk would take, with the same times.
+#[derive(Debug, Clone, Default)]
+pub struct WalkPath {
+    /// Whether parks counted.
+    pub enforce_parks: bool,
+    states: Vec<[u32; BOOMS]>,
+    first_pass_over: usize,
+    start: [Vec<f64>; BOOMS],
+}
+
+impl WalkPath {
+    /// How many of its steps a walk can replay whose chains' activities are the path's
+    /// below `differ` (per boom, the first activity that differs; `usize::MAX` if none).
+    pub fn shared_steps(&self, differ: [usize; BOOMS]) -> usize {
+        let steps = self
+            .states
+            .len()
+            .saturating_sub(1)
+            .min(self.first_pass_over);
+        // The step from (a, b) reads rows up to a + 2 and columns up to b + 2; states only
+        // grow along the path.
+        self.states[..steps].partition_point(|s| {
+            (s[0] as usize).saturating_add(2) < differ[0]
+                && (s[1] as usize).saturating_add(2) < differ[1]
+        })
+    }
+}
+
+/// Per boom, the first activity of the chain of `orders` that is not the same as in the
+/// chain of `own` (`usize::MAX` if the orders are the same): the transit into the first
+/// position i where they differ, activity 2i + 1 (a chain is park, then transit and stay
+/// per hole, then the transit home and the final park).
+pub fn first_differing(orders: &[Vec<usize>; BOOMS], own: &[Vec<usize>; BOOMS]) -> [usize; BOOMS] {
+    std::array::from_fn(|k| {
+        let (a, b) = (&orders[k], &own[k]);
+        if a == b {
+            usize::MAX
+        } else {
+            2 * a.iter().zip(b).take_while(|(x, y)| x == y).count() + 1
+        }
+    })
+}
+
+/// Where a walk may start instead of the start: after the first `steps` steps of `path`
+/// ([`WalkPath::shared_steps`] of the walk's chains). A walk with parks counted otherwise
+/// than the path's, or whose resume state cannot be finished, walks from the start.
+#[derive(Debug, Clone, Copy)]
+pub struct Resume<'p> {
+    /// The path.
+    pub path: &'p WalkPath,
+    /// Steps to replay.
+    pub steps: usize,
 }
 
 /// [`walk_cells`], asking `stop` before the first step and after every step with a lower
@@ -117,7 +201,7 @@ pub fn walk_cells_until<C: Cells>(
     stop: impl FnMut([f64; BOOMS]) -> bool,
 ) -> WalkEnd {
     let mut scratch = WalkScratch::default();
-    match walk_cells_until_in(chains, cells, enforce_parks, stop, &mut scratch) {
+    match walk_cells_until_in(chains, cells, enforce_parks, stop, None, &mut scratch) {
         Walked::Finished => WalkEnd::Times(scratch.start),
         Walked::Unfinishable => WalkEnd::Unfinishable,
         Walked::Stopped => WalkEnd::Stopped,
@@ -125,12 +209,14 @@ pub fn walk_cells_until<C: Cells>(
 }
 
 /// [`walk_cells_until`] in `scratch`, which holds the times when it has
-/// [`Walked::Finished`]: the same walk, with buffers reused.
+/// [`Walked::Finished`]: the same walk, with buffers reused, and the steps of `resume`
+/// replayed rather than walked when they can be (see [`WalkPath`]).
 pub fn walk_cells_until_in<C: Cells>(
     chains: &[BoomChain; BOOMS],
     cells: &mut C,
     enforce_parks: bool,
     mut stop: impl FnMut([f64; BOOMS]) -> bool,
+    resume: Option<Resume<'_>>,
     scratch: &mut WalkScratch,
 ) -> Walked {
     let acts = [chains[0].activities(), chains[1].activities()];
@@ -138,6 +224,8 @@ pub fn walk_cells_until_in<C: Cells>(
         rest,
         start,
         finishable,
+        states,
+        first_pass_over,
     } = scratch;
     for (k, r) in rest.iter_mut().enumerate() {
         let c = &chains[k];
@@ -166,10 +254,30 @@ pub fn walk_cells_until_in<C: Cells>(
     if stop(std::array::from_fn(|k| rest[k][0])) {
         return Walked::Stopped;
     }
-    if !finishable.at_start(cells) {
-        return Walked::Unfinishable;
+    states.clear();
+    *first_pass_over = usize::MAX;
+    let replay = resume.filter(|r| r.steps > 0 && r.path.enforce_parks == enforce_parks);
+    let resumed = replay.is_some_and(|r| {
+        let s = r.path.states[r.steps];
+        let at = [s[0] as usize, s[1] as usize];
+        if !finishable.at(cells, at) {
+            return false;
+        }
+        for k in 0..BOOMS {
+            start[k][..=at[k]].copy_from_slice(&r.path.start[k][..=at[k]]);
+        }
+        states.extend_from_slice(&r.path.states[..=r.steps]);
+        cur = at;
+        true
+    });
+    if !resumed {
+        if !finishable.at_start(cells) {
+            return Walked::Unfinishable;
+        }
+        states.push([0, 0]);
     }
     while cur[0] < last[0] || cur[1] < last[1] {
+        let step = states.len() - 1;
         // Each boom's unblocked step and when it could start.
         let mut steps: [Option<(f64, usize)>; BOOMS] = [None; BOOMS];
         for k in 0..BOOMS {
@@ -186,6 +294,7 @@ pub fn walk_cells_until_in<C: Cells>(
             let mut next = cur;
             next[k] = st;
             if finishable.known(next) == Some(false) {
+                *first_pass_over = (*first_pass_over).min(step);
                 continue;
             }
             let chain = &chains[k];
@@ -222,7 +331,11 @@ pub fn walk_cells_until_in<C: Cells>(
         let best = steps.into_iter().flatten().find(|&(_, k)| {
             let mut next = cur;
             next[k] += 2;
-            finishable.at(cells, next)
+            let ok = finishable.at(cells, next);
+            if !ok {
+                *first_pass_over = (*first_pass_over).min(step);
+            }
+            ok
         });
         // A finishable state always has a step into one; this only guards the invariant.
         let Some((t, k)) = best else {
@@ -232,6 +345,7 @@ pub fn walk_cells_until_in<C: Cells>(
         start[k][j + 1] = t;
         start[k][j + 2] = t + chains[k].transit_s[j / 2];
         cur[k] = j + 2;
+        states.push([cur[0] as u32, cur[1] as u32]);
         if stop(std::array::from_fn(|k| {
             least_end(&chains[k], &rest[k], cur[k], &start[k])
         })) {

@@ -32,7 +32,7 @@ use super::super::sequence::events::{Activity, BoomChain};
 use super::super::sequence::grid::{ConflictTable, LazyFinishable};
 use super::super::sequence::model::BOOMS;
 use super::super::sequence::safe_search::{ChainConflicts, SafeCost, walk_beats, walk_cost_cells};
-use super::super::sequence::walk::WalkScratch;
+use super::super::sequence::walk::{Resume, WalkPath, WalkScratch, first_differing};
 use super::super::targets::Target;
 use crate::rig::{JointVector, Side};
 
@@ -104,6 +104,9 @@ pub(crate) struct ActivityClearance<'a> {
     pub reuse_incumbent: bool,
     /// The walks' buffers, kept from candidate to candidate.
     scratch: WalkScratch,
+    /// The incumbent's orders and exact walk, whose first steps a candidate's walk replays
+    /// where they are its own (when [`Self::reuse_incumbent`]).
+    incumbent_path: Option<([Vec<usize>; BOOMS], WalkPath)>,
 }
 
 const UNKNOWN: u8 = 0;
@@ -184,6 +187,7 @@ impl<'a> ActivityClearance<'a> {
             incumbent: None,
             reuse_incumbent: true,
             scratch: WalkScratch::default(),
+            incumbent_path: None,
         })
     }
 
@@ -386,13 +390,18 @@ impl<'a> ActivityClearance<'a> {
         orders: &[Vec<usize>; BOOMS],
         chains: &[BoomChain; BOOMS],
         exact: bool,
-        walk: impl FnOnce(&mut View<'_, '_>, usize, &mut WalkScratch) -> R,
+        walk: impl FnOnce(&mut View<'_, '_>, usize, Option<Resume<'_>>, &mut WalkScratch) -> R,
     ) -> Result<R, PlanError> {
         let spots = self.chain_spots(orders, chains, exact)?;
         let bad_moves = self.bad_moves(orders);
         let codes = codes(spots);
         let mut incumbent = self.incumbent.take();
         let mut scratch = std::mem::take(&mut self.scratch);
+        let path = self.incumbent_path.take();
+        let resume = path.as_ref().map(|(own, path)| Resume {
+            path,
+            steps: path.shared_steps(first_differing(orders, own)),
+        });
         let corner = incumbent.as_mut().and_then(|incumbent| {
             let from = incumbent.corner(orders)?;
             Some(Corner { incumbent, from })
@@ -403,9 +412,10 @@ impl<'a> ActivityClearance<'a> {
             last: [chains[0].activities() - 1, chains[1].activities() - 1],
             corner,
         };
-        let out = walk(&mut view, bad_moves, &mut scratch);
+        let out = walk(&mut view, bad_moves, resume, &mut scratch);
         self.incumbent = incumbent;
         self.scratch = scratch;
+        self.incumbent_path = path;
         Ok(out)
     }
 
@@ -443,8 +453,8 @@ impl ChainConflicts for ActivityClearance<'_> {
         chains: &[BoomChain; BOOMS],
         exact: bool,
     ) -> Result<SafeCost, PlanError> {
-        self.walk_with(orders, chains, exact, |view, bad_moves, scratch| {
-            let mut cost = walk_cost_cells(chains, view, scratch);
+        self.walk_with(orders, chains, exact, |view, bad_moves, resume, scratch| {
+            let mut cost = walk_cost_cells(chains, view, resume, scratch);
             cost.bad_moves = bad_moves;
             cost
         })
@@ -457,8 +467,8 @@ impl ChainConflicts for ActivityClearance<'_> {
         chains: &[BoomChain; BOOMS],
         incumbent: &SafeCost,
     ) -> Result<bool, PlanError> {
-        self.walk_with(orders, chains, false, |view, bad_moves, scratch| {
-            walk_beats(chains, view, bad_moves, incumbent, scratch)
+        self.walk_with(orders, chains, false, |view, bad_moves, resume, scratch| {
+            walk_beats(chains, view, bad_moves, incumbent, resume, scratch)
         })
     }
 
@@ -470,9 +480,18 @@ impl ChainConflicts for ActivityClearance<'_> {
         chains: &[BoomChain; BOOMS],
     ) -> Result<(), PlanError> {
         self.incumbent = None;
+        self.incumbent_path = None;
         if !self.reuse_incumbent {
             return Ok(());
         }
+        // Its exact walk, from the start, for the candidates to replay.
+        let cost = self.walk_with(orders, chains, true, |view, _, _, scratch| {
+            let cost = walk_cost_cells(chains, view, None, scratch);
+            cost.makespan_s
+                .is_finite()
+                .then(|| scratch.path(cost.parks_enforced))
+        })?;
+        self.incumbent_path = cost.map(|path| (orders.clone(), path));
         // Timed exactly already, so nothing is left to settle.
         let spots = self.chain_spots(orders, chains, true)?;
         let last = [chains[0].activities() - 1, chains[1].activities() - 1];
