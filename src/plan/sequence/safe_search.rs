@@ -113,24 +113,29 @@ pub trait ChainConflicts {
 
 /// The chains of `orders`: drill times, and moves from park, between holes and back to park.
 pub fn chains_of(p: &Problem, orders: &[Vec<usize>; BOOMS]) -> [BoomChain; BOOMS] {
-    std::array::from_fn(|k| {
-        let order = &orders[k];
-        let m = order.len();
-        BoomChain {
-            drill_s: order.iter().map(|&h| p.drill_s[k][h]).collect(),
-            transit_s: if m == 0 {
-                Vec::new()
-            } else {
-                (0..=m)
-                    .map(|i| match i {
-                        0 => p.park_s[k][order[0]],
-                        i if i == m => p.park_s[k][order[m - 1]],
-                        i => p.move_s(k, Some(order[i - 1]), order[i]),
-                    })
-                    .collect()
-            },
-        }
-    })
+    let mut chains = std::array::from_fn(|_| BoomChain {
+        drill_s: Vec::new(),
+        transit_s: Vec::new(),
+    });
+    chains_into(p, orders, &mut chains);
+    chains
+}
+
+/// [`chains_of`] written into `chains`, whose buffers are reused.
+pub fn chains_into(p: &Problem, orders: &[Vec<usize>; BOOMS], chains: &mut [BoomChain; BOOMS]) {
+    for (k, (order, chain)) in orders.iter().zip(chains.iter_mut()).enumerate() {
+        chain.drill_s.clear();
+        chain.transit_s.clear();
+        let (Some(&first), Some(&last)) = (order.first(), order.last()) else {
+            continue;
+        };
+        chain.drill_s.extend(order.iter().map(|&h| p.drill_s[k][h]));
+        chain.transit_s.push(p.park_s[k][first]);
+        chain
+            .transit_s
+            .extend(order.windows(2).map(|w| p.move_s[k][w[0] * p.n + w[1]]));
+        chain.transit_s.push(p.park_s[k][last]);
+    }
 }
 
 /// Each boom's finish without any wait: its moves up to the last hole and its drilling, s.
@@ -383,6 +388,7 @@ pub fn improve_safe<C: ChainConflicts>(
     let mut best = eval(conflicts, orders, &start, true)?;
     conflicts.incumbent(orders, &start)?;
     let near = near_lists(p, limits.neighbours);
+    let mut chains = start;
     loop {
         stats.passes += 1;
         let mut improved = false;
@@ -394,7 +400,7 @@ pub fn improve_safe<C: ChainConflicts>(
                 }
                 stats.evaluations += 1;
                 // Chains without waits that cannot beat the incumbent need no walk.
-                let chains = chains_of(p, &cand);
+                chains_into(p, &cand, &mut chains);
                 if best.beats_any(conflicts.bad_moves(&cand), chain_floor_s(&chains)) {
                     stats.floored += 1;
                     continue;

@@ -39,7 +39,7 @@ use crate::rig::{JointVector, Side};
 mod move_ids;
 mod view;
 use move_ids::MoveIds;
-use view::{Corner, Incumbent, View, codes};
+use view::{Corner, Incumbent, View, code, codes};
 
 /// What a chain activity is: standing at spot s (a hole index, or n for the park), or the
 /// move with this id.
@@ -104,6 +104,8 @@ pub(crate) struct ActivityClearance<'a> {
     pub reuse_incumbent: bool,
     /// The walks' buffers, kept from candidate to candidate.
     scratch: WalkScratch,
+    /// The codes of the chains walked last (a buffer, kept from candidate to candidate).
+    codes: [Vec<u32>; BOOMS],
     /// The incumbent's orders and exact walk, whose first steps a candidate's walk replays
     /// where they are its own (when [`Self::reuse_incumbent`]).
     incumbent_path: Option<([Vec<usize>; BOOMS], WalkPath)>,
@@ -187,6 +189,7 @@ impl<'a> ActivityClearance<'a> {
             incumbent: None,
             reuse_incumbent: true,
             scratch: WalkScratch::default(),
+            codes: [Vec::new(), Vec::new()],
             incumbent_path: None,
         })
     }
@@ -392,9 +395,18 @@ impl<'a> ActivityClearance<'a> {
         exact: bool,
         walk: impl FnOnce(&mut View<'_, '_>, usize, Option<Resume<'_>>, &mut WalkScratch) -> R,
     ) -> Result<R, PlanError> {
-        let spots = self.chain_spots(orders, chains, exact)?;
+        let mut codes = std::mem::take(&mut self.codes);
+        if exact {
+            let spots = self.chain_spots(orders, chains, true)?;
+            for (k, c) in codes.iter_mut().enumerate() {
+                c.clear();
+                c.extend(spots[k].iter().map(|&s| code(s)));
+            }
+        } else {
+            self.known_codes(orders, &mut codes);
+            debug_assert_eq!(codes, view::codes(self.chain_spots(orders, chains, false)?));
+        }
         let bad_moves = self.bad_moves(orders);
-        let codes = codes(spots);
         let mut incumbent = self.incumbent.take();
         let mut scratch = std::mem::take(&mut self.scratch);
         let path = self.incumbent_path.take();
@@ -416,7 +428,32 @@ impl<'a> ActivityClearance<'a> {
         self.incumbent = incumbent;
         self.scratch = scratch;
         self.incumbent_path = path;
+        self.codes = codes;
         Ok(out)
+    }
+
+    /// The codes of both chains' activities from what is already known, as
+    /// `codes(chain_spots(orders, chains, false))` gives them (a move not boxed yet is
+    /// code 0), straight from the orders into `out`.
+    fn known_codes(&self, orders: &[Vec<usize>; BOOMS], out: &mut [Vec<u32>; BOOMS]) {
+        let park = self.n;
+        for (k, (order, codes)) in orders.iter().zip(out.iter_mut()).enumerate() {
+            codes.clear();
+            codes.push(park as u32);
+            if order.is_empty() {
+                continue;
+            }
+            let ids = &self.ids[k];
+            let mv = |from: usize, to: usize| ids.get((from, to)).map_or(0, |id| id as u32 + 1);
+            let mut from = park;
+            for &h in order {
+                codes.push(mv(from, h));
+                codes.push(h as u32);
+                from = h;
+            }
+            codes.push(mv(from, park));
+            codes.push(park as u32);
+        }
     }
 
     /// Row `left` of a table against the right chain's spots `right`: 1 where they conflict.

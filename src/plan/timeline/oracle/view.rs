@@ -8,7 +8,7 @@ use super::super::super::sequence::model::BOOMS;
 use super::{ActivityClearance, CLASH, Spot, UNKNOWN};
 
 /// The code of a spot (see [`super::Verdicts`]).
-fn code(spot: Spot) -> u32 {
+pub(super) fn code(spot: Spot) -> u32 {
     // Spots and move ids are below the table sizes, which are held in memory.
     match spot {
         Spot::Stand(s) => s as u32,
