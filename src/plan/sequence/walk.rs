@@ -20,6 +20,11 @@
 //!
 //! Every conflicting pair is kept apart in the walk's times, so its orientation is feasible;
 //! [`super::safe`] then takes the earliest times of that orientation and improves it.
+//!
+//! A search walks many rounds that differ from one another in a few holes. A walk keeps its
+//! buffers from one round to the next ([`WalkScratch`]), and a round whose chains agree
+//! with an earlier walk's up to some activity replays that walk's first steps instead of
+//! walking them ([`WalkPath`] shows why they are the same steps).
 
 use super::events::{ActivityConflict, BoomChain};
 use super::grid::{Cells, ConflictTable, LazyFinishable};
