@@ -301,17 +301,19 @@ impl<'a> ActivityClearance<'a> {
         walk: impl FnOnce(&mut View<'_, '_>, usize, Option<Resume<'_>>, &mut WalkScratch) -> R,
     ) -> Result<R, PlanError> {
         let mut codes = std::mem::take(&mut self.codes);
-        if exact {
+        let bad_moves = if exact {
             let spots = self.chain_spots(orders, chains, true)?;
             for (k, c) in codes.iter_mut().enumerate() {
                 c.clear();
                 c.extend(spots[k].iter().map(|&s| code(s)));
             }
+            self.bad_moves(orders)
         } else {
-            self.known_codes(orders, &mut codes);
+            let bad = self.known_codes(orders, &mut codes);
             debug_assert_eq!(codes, view::codes(self.chain_spots(orders, chains, false)?));
-        }
-        let bad_moves = self.bad_moves(orders);
+            debug_assert_eq!(bad, self.bad_moves(orders));
+            bad
+        };
         let mut incumbent = self.incumbent.take();
         let mut scratch = std::mem::take(&mut self.scratch);
         let path = self.incumbent_path.take();
@@ -339,17 +341,24 @@ impl<'a> ActivityClearance<'a> {
 
     /// The codes of both chains' activities from what is already known, as
     /// `codes(chain_spots(orders, chains, false))` gives them (a move not boxed yet is
-    /// code 0), straight from the orders into `out`.
-    fn known_codes(&self, orders: &[Vec<usize>; BOOMS], out: &mut [Vec<u32>; BOOMS]) {
+    /// code 0), straight from the orders into `out`; returns [`ChainConflicts::bad_moves`]
+    /// of `orders`, counted on the way.
+    fn known_codes(&self, orders: &[Vec<usize>; BOOMS], out: &mut [Vec<u32>; BOOMS]) -> usize {
         let park = self.n;
+        let mut bad = 0;
         for (k, (order, codes)) in orders.iter().zip(out.iter_mut()).enumerate() {
             codes.clear();
             codes.push(park as u32);
             if order.is_empty() {
                 continue;
             }
-            let ids = &self.ids[k];
-            let mv = |from: usize, to: usize| ids.get((from, to)).map_or(0, |id| id as u32 + 1);
+            let (ids, moves) = (&self.ids[k], &self.moves[k]);
+            let mut mv = |from: usize, to: usize| {
+                ids.get((from, to)).map_or(0, |id| {
+                    bad += usize::from(!moves[id].rock_clear);
+                    id as u32 + 1
+                })
+            };
             let mut from = park;
             for &h in order {
                 codes.push(mv(from, h));
@@ -359,6 +368,7 @@ impl<'a> ActivityClearance<'a> {
             codes.push(mv(from, park));
             codes.push(park as u32);
         }
+        bad
     }
 
     /// Row `left` of a table against the right chain's spots `right`: 1 where they conflict.
