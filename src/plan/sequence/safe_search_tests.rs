@@ -3,6 +3,11 @@
 use super::*;
 use crate::plan::sequence::model::{Conflict, Instance, uniform_instance};
 
+/// The grid tests' hash of (seed, i) in [0, 1).
+fn unit(seed: u64, i: u64) -> f64 {
+    crate::plan::sequence::grid::tests::unit(seed, 0, i as usize)
+}
+
 /// Stay-against-stay conflicts of instance holes, nothing else.
 struct StaysOnly(Vec<Conflict>);
 
@@ -86,10 +91,7 @@ proptest::proptest! {
         shift in proptest::sample::select(vec![-5.0, -1e-7, -1e-10, 0.0, 1e-10, 1e-7, 5.0]),
         sum_shift in proptest::sample::select(vec![-3.0, 0.0, 3.0]),
     ) {
-        let unit = |i: u64| {
-            let h = (seed ^ i).wrapping_mul(0x9e37_79b9_7f4a_7c15);
-            (h >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let unit = |i: u64| unit(seed, i);
         let chain = |k: u64, m: usize| BoomChain {
             drill_s: (0..m as u64).map(|i| 50.0 + 50.0 * unit(100 * k + i)).collect(),
             transit_s: if m == 0 {
@@ -129,10 +131,7 @@ proptest::proptest! {
         rounds in proptest::collection::vec((0usize..7, 0usize..7, 0.0f64..0.5), 1..6),
         seed in 0u64..u64::MAX,
     ) {
-        let unit = |i: u64| {
-            let h = (seed ^ i).wrapping_mul(0x9e37_79b9_7f4a_7c15);
-            (h >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let unit = |i: u64| unit(seed, i);
         let mut kept = WalkScratch::default();
         for (r, &(left, right, density)) in rounds.iter().enumerate() {
             let salt = 1_000_000 * r as u64;
@@ -167,11 +166,6 @@ mod labelled {
     use super::*;
 
     pub const PARK: usize = usize::MAX;
-
-    pub fn unit(seed: u64, i: u64) -> f64 {
-        let h = (seed ^ i).wrapping_mul(0x9e37_79b9_7f4a_7c15);
-        (h >> 11) as f64 / (1u64 << 53) as f64
-    }
 
     /// What activity j of boom k's order is: (from, to), equal for a stay.
     fn what(order: &[usize], j: usize) -> (usize, usize) {
