@@ -17,15 +17,25 @@
 //! as its own boom and the conflicting activities already ended allow), so its makespan is
 //! that of a real safe schedule; the caller's final timing can only shorten it.
 //!
-//! **Moves**, tried hole by hole with first improvement until a pass finds nothing or a
-//! budget (candidates, or progress-grid cells, which grow with the square of the round) is
-//! spent:
+//! **Moves**, tried hole by hole with first improvement until a budget (candidates, or
+//! progress-grid cells, which grow with the square of the round) is spent or no move of
+//! any level improves:
 //! - **relocate**: the run of 1 to `segment_max` holes starting at the hole moves, as it is
 //!   or reversed, to the start or the end of either boom's order, or next to (before or
 //!   after) one of the first hole's nearest holes on either boom;
 //! - **swap**: the hole and one of its nearest holes on the other boom trade places;
 //! - **2-opt**: the run between the hole and one of its nearest holes on the same boom is
-//!   reversed.
+//!   reversed;
+//! - **gather** ([`gather`]), once per pass: the holes that conflict with every hole of
+//!   the other boom, which only a parked partner allows, go together to an end of the round.
+//!
+//! **Levels** (variable neighbourhood descent). A pass tries one level of moves: level 1 is
+//! the single-hole relocations, the swaps, the 2-opt moves and the gather move; level L > 1
+//! the relocations of runs of L holes. The search starts at level 1, goes up one level
+//! after a pass that finds nothing, and back to level 1 after a pass that improves; it ends
+//! when a pass of the top level finds nothing, in a local optimum of every move above. The
+//! cheap moves do most of the descent, so the longer runs are tried only where they are
+//! needed (the README compares it with trying every move of every hole in each pass).
 //!
 //! **Screening.** A candidate is first timed on an optimistic table, where the move pairs
 //! whose clearance is not known yet count as clear; only if that beats the incumbent are its
@@ -44,7 +54,8 @@ use super::search::near_lists;
 use super::walk::{Resume, WalkScratch, Walked, walk_cells_until_in};
 
 mod candidates;
-use candidates::Candidates;
+mod gather;
+use candidates::{Candidates, Level};
 
 const EPS_S: f64 = 1e-9;
 /// Allowance for the rounding of a screening walk's lower bounds (sums in another order than
@@ -339,6 +350,8 @@ pub struct SafeSearchStats {
     pub exact: usize,
     /// Moves accepted.
     pub accepted: usize,
+    /// Of those, gather moves ([`gather`]).
+    pub gathered: usize,
     /// Progress-grid cells timed.
     pub cells: u64,
     /// Whether a limit stopped the search before a pass found nothing to improve.
@@ -389,11 +402,34 @@ pub fn improve_safe<C: ChainConflicts>(
     conflicts.incumbent(orders, &start)?;
     let near = near_lists(p, limits.neighbours);
     let mut chains = start;
+    // The level of the moves tried: 1 is single holes, swaps, 2-opt and the gather move;
+    // L > 1 is runs of L holes.
+    let top = limits.segment_max.max(1);
+    let mut depth = 1;
     loop {
         stats.passes += 1;
+        let level = if depth == 1 {
+            Level {
+                runs: (1, 1),
+                others: true,
+            }
+        } else {
+            Level {
+                runs: (depth, depth),
+                others: false,
+            }
+        };
         let mut improved = false;
-        for h in 0..p.n {
-            for cand in Candidates::new(p, orders, &near, h, limits.segment_max) {
+        // The pass's items: each hole, then (on the first level) the gather move.
+        for item in 0..=p.n {
+            let gathered = if item == p.n && depth == 1 {
+                gather::gathered(p, orders)
+            } else {
+                Vec::new()
+            };
+            let hole = (item < p.n).then_some(item);
+            let moves = hole.map(|h| Candidates::new(p, orders, &near, h, level));
+            for cand in gathered.into_iter().chain(moves.into_iter().flatten()) {
                 if stats.evaluations >= limits.max_evaluations || stats.cells >= limits.max_cells {
                     stats.stopped_by_limit = true;
                     return Ok((best, stats));
@@ -418,13 +454,20 @@ pub fn improve_safe<C: ChainConflicts>(
                     best = c;
                     *orders = cand;
                     stats.accepted += 1;
+                    stats.gathered += usize::from(hole.is_none());
                     improved = true;
+                    // The pass goes on at its level with the next item; the next pass starts
+                    // again from the first level.
+                    depth = 1;
                     break;
                 }
             }
         }
         if !improved {
-            return Ok((best, stats));
+            if depth == top {
+                return Ok((best, stats));
+            }
+            depth += 1;
         }
     }
 }

@@ -293,3 +293,133 @@ fn a_resume_state_the_candidate_cannot_finish_from_is_walked_from_the_start() {
         full
     );
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::test_runner::Config::with_cases(96))]
+    /// A search that no limit stopped ends in a local optimum of every level of moves: no
+    /// relocation of a run of up to `segment_max` holes, swap, 2-opt or gather candidate
+    /// of its orders is better, and its cost is their exact cost. Random stay conflicts
+    /// (dense enough for exclusive holes), random moves and drill times, random orders.
+    #[test]
+    fn an_unstopped_search_ends_where_no_move_of_any_level_improves(
+        n in 4usize..14,
+        density in 0.1f64..0.7,
+        seed in 0u64..u64::MAX,
+        segment_max in 1usize..4,
+    ) {
+        let unit = |i: u64| unit(seed, i);
+        let mut conflicts = Vec::new();
+        for a in 0..n {
+            for b in 0..n {
+                if a != b && unit((a * n + b) as u64) < density {
+                    conflicts.push(Conflict { left: a, right: b });
+                }
+            }
+        }
+        let mut inst = instance(n, conflicts.clone());
+        for (h, hole) in inst.holes.iter_mut().enumerate() {
+            hole.drill_s = [0, 1].map(|k| Some(5.0 + 20.0 * unit(1000 + 10 * h as u64 + k)));
+        }
+        for (k, moves) in inst.moves.iter_mut().enumerate() {
+            for (a, row) in moves.between_s.iter_mut().enumerate() {
+                for (b, m) in row.iter_mut().enumerate() {
+                    let key = 2000 + 1000 * k as u64 + (a * n + b) as u64;
+                    *m = if a == b { 0.0 } else { 1.0 + 4.0 * unit(key) };
+                }
+            }
+        }
+        let p = Problem::new(&inst).expect("valid");
+        let mut orders: [Vec<usize>; BOOMS] = [Vec::new(), Vec::new()];
+        for h in 0..n {
+            orders[usize::from(unit(5000 + h as u64) < 0.5)].push(h);
+        }
+        let mut oracle = StaysOnly(conflicts);
+        let limits = SafeSearchLimits {
+            neighbours: 3,
+            segment_max,
+            max_evaluations: 1_000_000,
+            max_cells: u64::MAX,
+        };
+        let (cost, stats) = improve_safe(&p, &mut oracle, &mut orders, limits).expect("search");
+        proptest::prop_assert!(!stats.stopped_by_limit);
+        proptest::prop_assert_eq!(cost, safe_cost(&p, &mut oracle, &orders).expect("cost"));
+        let near = near_lists(&p, limits.neighbours);
+        let mut others: Vec<[Vec<usize>; BOOMS]> = gather::gathered(&p, &orders);
+        for h in 0..n {
+            others.extend(Candidates::new(&p, &orders, &near, h, Level::all(segment_max)));
+        }
+        for cand in others {
+            let c = safe_cost(&p, &mut oracle, &cand).expect("cost");
+            proptest::prop_assert!(!c.better_than(&cost), "{:?} beats {:?}: {:?}", cand, orders, c);
+        }
+    }
+}
+
+/// Stay-against-stay conflicts, and the left boom's park against the right boom's stays at
+/// some holes.
+struct WithParks {
+    stays: Vec<Conflict>,
+    /// Holes whose stay on the right boom the left boom's park blocks.
+    left_park_blocks: Vec<usize>,
+}
+
+impl ChainConflicts for WithParks {
+    type Error = ();
+    fn table(
+        &mut self,
+        orders: &[Vec<usize>; BOOMS],
+        chains: &[BoomChain; BOOMS],
+        _exact: bool,
+    ) -> Result<ConflictTable, ()> {
+        use crate::plan::sequence::events::Activity;
+        Ok(ConflictTable::from_fn(chains, |a, b| {
+            match (chains[0].activity(a), chains[1].activity(b)) {
+                (Activity::Stay(i), Activity::Stay(j)) => self.stays.contains(&Conflict {
+                    left: orders[0][i],
+                    right: orders[1][j],
+                }),
+                (Activity::Park, Activity::Stay(j)) => {
+                    self.left_park_blocks.contains(&orders[1][j])
+                }
+                _ => false,
+            }
+        }))
+    }
+
+    fn bad_moves(&self, _orders: &[Vec<usize>; BOOMS]) -> usize {
+        0
+    }
+}
+
+#[test]
+fn the_gather_move_puts_the_holes_only_a_parked_partner_allows_where_the_parks_are_kept() {
+    // Holes 5 and 6 conflict with every other hole, so each can be drilled only while the
+    // other boom stands at park; on the right boom the left boom's park blocks them. Kept
+    // apart on the right, no single move (of up to three holes, a swap or a 2-opt) takes
+    // both to the left, where the parks can be enforced; the gather move does.
+    let mut stays = Vec::new();
+    for x in [5, 6] {
+        for g in (0..7).filter(|&g| g != x) {
+            stays.push(Conflict { left: x, right: g });
+            stays.push(Conflict { left: g, right: x });
+        }
+    }
+    let p = Problem::new(&instance(7, stays.clone())).expect("valid");
+    let mut oracle = WithParks {
+        stays,
+        left_park_blocks: vec![5, 6],
+    };
+    let mut orders = [vec![0, 1, 2], vec![5, 3, 4, 6]];
+    let start = safe_cost(&p, &mut oracle, &orders).expect("cost");
+    assert!(!start.parks_enforced);
+    let limits = SafeSearchLimits {
+        neighbours: 6,
+        segment_max: 3,
+        max_evaluations: 10_000,
+        max_cells: u64::MAX,
+    };
+    let (cost, stats) = improve_safe(&p, &mut oracle, &mut orders, limits).expect("search");
+    assert!(cost.parks_enforced, "{orders:?} {cost:?}");
+    assert!(stats.gathered > 0, "{stats:?}");
+    assert!(orders[1].iter().all(|&h| h != 5 && h != 6), "{orders:?}");
+}

@@ -42,7 +42,7 @@ pub struct SearchSettings {
     /// Cross-check the timing with Clarabel. Default true.
     pub lp_check: bool,
     /// Candidate orders timed by the safe-timeline search at most
-    /// ([`super::safe_search`]); 0 keeps the drilling-only orders. Default 30 000.
+    /// ([`super::safe_search`]); 0 keeps the drilling-only orders. Default 4 000.
     pub timeline_evaluations: usize,
     /// Progress-grid cells the safe-timeline search may time, summed over its candidates
     /// (a round of m and m' holes costs (2m + 3)(2m' + 3) per candidate). Default 60 000 000.
@@ -66,7 +66,7 @@ impl Default for SearchSettings {
             max_nodes: 100_000,
             flip_passes: 10,
             lp_check: true,
-            timeline_evaluations: 30_000,
+            timeline_evaluations: 4_000,
             timeline_cells: 60_000_000,
             timeline_reuse: true,
         }

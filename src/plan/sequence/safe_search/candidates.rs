@@ -26,6 +26,27 @@ fn locate(orders: &[Vec<usize>; BOOMS], h: usize) -> Option<(usize, usize)> {
     (0..BOOMS).find_map(|k| orders[k].iter().position(|&x| x == h).map(|i| (k, i)))
 }
 
+/// Which of a hole's moves to list: relocations of the runs of `runs.0` to `runs.1` holes
+/// (inclusive), and, when `others`, the swaps and 2-opt moves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) struct Level {
+    /// Shortest and longest run relocated.
+    pub runs: (usize, usize),
+    /// Whether swaps and 2-opt moves are listed.
+    pub others: bool,
+}
+
+impl Level {
+    /// Every move: runs of 1 to `segment_max` holes (at least 1), swaps and 2-opt.
+    #[cfg(test)]
+    pub(super) fn all(segment_max: usize) -> Level {
+        Level {
+            runs: (1, segment_max.max(1)),
+            others: true,
+        }
+    }
+}
+
 /// One move of the hole at (boom k, position i).
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Move {
@@ -63,10 +84,10 @@ impl<'a> Candidates<'a> {
         orders: &'a [Vec<usize>; BOOMS],
         near: &[Vec<Vec<usize>>; BOOMS],
         h: usize,
-        segment_max: usize,
+        level: Level,
     ) -> Candidates<'a> {
         let (k, i, moves) = match locate(orders, h) {
-            Some((k, i)) => (k, i, moves_of(p, orders, near, h, k, i, segment_max)),
+            Some((k, i)) => (k, i, moves_of(p, orders, near, h, k, i, level)),
             None => (0, 0, Vec::new()),
         };
         Candidates {
@@ -140,11 +161,11 @@ fn moves_of(
     h: usize,
     k: usize,
     i: usize,
-    segment_max: usize,
+    level: Level,
 ) -> Vec<Move> {
     let mut out = Vec::new();
-    // Relocations of the run of 1 to `segment_max` holes that starts at h.
-    for len in 1..=segment_max.max(1) {
+    // Relocations of the runs of the level's lengths that start at h.
+    for len in level.runs.0.max(1)..=level.runs.1 {
         if i + len > orders[k].len() {
             break;
         }
@@ -183,6 +204,9 @@ fn moves_of(
                 }
             }
         }
+    }
+    if !level.others {
+        return out;
     }
     // Swaps with the other boom.
     let o = 1 - k;
@@ -330,7 +354,7 @@ mod tests {
             }
             let near = near_lists(&p, neighbours);
             for h in 0..n {
-                let lazy: Vec<_> = Candidates::new(&p, &orders, &near, h, segment_max).collect();
+                let lazy: Vec<_> = Candidates::new(&p, &orders, &near, h, Level::all(segment_max)).collect();
                 prop_assert_eq!(lazy, eager(&p, &orders, &near, h, segment_max), "hole {}", h);
             }
         }
