@@ -26,7 +26,7 @@
 //! - **swap**: the hole and one of its nearest holes on the other boom trade places;
 //! - **2-opt**: the run between the hole and one of its nearest holes on the same boom is
 //!   reversed;
-//! - **gather** ([`gather`]), once per pass: the holes that conflict with every hole of
+//! - **gather** (`safe_search/gather.rs`), once per pass: the holes that conflict with every hole of
 //!   the other boom, which only a parked partner allows, go together to an end of the round.
 //!
 //! **Levels** (variable neighbourhood descent). A pass tries one level of moves: level 1 is
@@ -350,7 +350,7 @@ pub struct SafeSearchStats {
     pub exact: usize,
     /// Moves accepted.
     pub accepted: usize,
-    /// Of those, gather moves ([`gather`]).
+    /// Of those, gather moves (`safe_search/gather.rs`).
     pub gathered: usize,
     /// Progress-grid cells timed.
     pub cells: u64,
