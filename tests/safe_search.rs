@@ -160,7 +160,7 @@ proptest! {
         let mut t0 = c.table(&start, &chains0, true).unwrap();
         let before = walk_cost(&chains0, &mut t0);
         let mut orders = start.clone();
-        let limits = SafeSearchLimits { neighbours: 4, segment_max: 3, max_evaluations: 400, max_cells: u64::MAX };
+        let limits = SafeSearchLimits { neighbours: 4, segment_max: 3, max_evaluations: 400, max_cells: u64::MAX, restarts: true };
         let (after, _) = improve_safe(&p, &mut c, &mut orders, limits).unwrap();
         // The same holes, each once, on a boom that reaches it.
         let mut all: Vec<usize> = orders.iter().flatten().copied().collect();

@@ -192,7 +192,7 @@ fn print_report(planned: &Planned, a: &PlanArgs) {
         s.makespan_s
     );
     outln!(
-        "  orders: {} improved for the safe timeline over {} candidates ({} ruled out by their waitless chains, {} timed exactly, {} accepted, {} passes, {:.1} M grid cells{}; the other start {} candidates; {} move/standing pairs settled)",
+        "  orders: {} improved for the safe timeline over {} candidates ({} ruled out by their waitless chains, {} timed exactly, {} accepted, {} passes{}, {:.1} M grid cells{}; the other start {} candidates; {} move/standing pairs settled)",
         if tl.started_apart {
             "list scheduling clear of the other boom's hole".to_string()
         } else {
@@ -206,6 +206,11 @@ fn print_report(planned: &Planned, a: &PlanArgs) {
         tl.search.exact,
         tl.search.accepted,
         tl.search.passes,
+        match tl.search.restarts {
+            0 => String::new(),
+            1 => ", 1 restart from its best local optimum".to_string(),
+            r => format!(", {r} restarts from its best local optimum"),
+        },
         tl.search.cells as f64 / 1e6,
         if tl.search.stopped_by_limit {
             ", stopped by its limit"

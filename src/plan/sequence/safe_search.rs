@@ -37,6 +37,12 @@
 //! cheap moves do most of the descent, so the longer runs are tried only where they are
 //! needed (the README compares it with trying every move of every hole in each pass).
 //!
+//! **Restarts** (iterated local search, `limits.restarts`). A search that ends in such a
+//! local optimum with budget left keeps the best one found, moves a run of one to three of
+//! its holes to the other boom (`safe_search/kick.rs`, from a fixed seed) and descends
+//! again, until the budget is spent; it returns the best local optimum. On small rounds,
+//! whose descent ends early, this spends the rest of the budget on other basins.
+//!
 //! **Screening.** A candidate is first timed on an optimistic table, where the move pairs
 //! whose clearance is not known yet count as clear; only if that beats the incumbent are its
 //! unknown pairs settled (the expensive geometry) and the candidate timed exactly. The walk
@@ -55,7 +61,9 @@ use super::walk::{Resume, WalkScratch, Walked, walk_cells_until_in};
 
 mod candidates;
 mod gather;
+mod kick;
 use candidates::{Candidates, Level};
+use kick::Kicks;
 
 const EPS_S: f64 = 1e-9;
 /// Allowance for the rounding of a screening walk's lower bounds (sums in another order than
@@ -352,9 +360,13 @@ pub struct SafeSearchStats {
     pub accepted: usize,
     /// Of those, gather moves (`safe_search/gather.rs`).
     pub gathered: usize,
+    /// Descents restarted from the best local optimum with a kick
+    /// (`safe_search/kick.rs`).
+    pub restarts: usize,
     /// Progress-grid cells timed.
     pub cells: u64,
-    /// Whether a limit stopped the search before a pass found nothing to improve.
+    /// Whether a limit stopped the search (with restarts, one that reached a local optimum
+    /// too goes on until a limit stops it).
     pub stopped_by_limit: bool,
 }
 
@@ -370,6 +382,9 @@ pub struct SafeSearchLimits {
     /// Progress-grid cells timed at most, summed over the candidates (a candidate of chains
     /// with a and b activities costs a × b): what bounds the search on large rounds.
     pub max_cells: u64,
+    /// Whether a search that ends in a local optimum with budget left restarts from the
+    /// best one with a kick (`safe_search/kick.rs`) until the budget is spent.
+    pub restarts: bool,
 }
 
 /// Improves `orders` in place; returns their cost and what the search did.
@@ -406,6 +421,10 @@ pub fn improve_safe<C: ChainConflicts>(
     // L > 1 is runs of L holes.
     let top = limits.segment_max.max(1);
     let mut depth = 1;
+    // The best local optimum so far, once the levels have ended in one, and the kicks that
+    // restart the descent from it.
+    let mut kept: Option<(SafeCost, [Vec<usize>; BOOMS])> = None;
+    let mut kicks = Kicks::default();
     loop {
         stats.passes += 1;
         let level = if depth == 1 {
@@ -432,7 +451,7 @@ pub fn improve_safe<C: ChainConflicts>(
             for cand in gathered.into_iter().chain(moves.into_iter().flatten()) {
                 if stats.evaluations >= limits.max_evaluations || stats.cells >= limits.max_cells {
                     stats.stopped_by_limit = true;
-                    return Ok((best, stats));
+                    return Ok(better_kept(best, orders, kept, stats));
                 }
                 stats.evaluations += 1;
                 // Chains without waits that cannot beat the incumbent need no walk.
@@ -464,11 +483,50 @@ pub fn improve_safe<C: ChainConflicts>(
             }
         }
         if !improved {
-            if depth == top {
-                return Ok((best, stats));
+            if depth < top {
+                depth += 1;
+                continue;
             }
-            depth += 1;
+            // A local optimum of every level: keep it if it is the best, then restart from
+            // the best with a kick while the budget lasts.
+            if kept.as_ref().is_none_or(|(k, _)| best.better_than(k)) {
+                kept = Some((best, orders.clone()));
+            }
+            let spent =
+                stats.evaluations >= limits.max_evaluations || stats.cells >= limits.max_cells;
+            let kicked = match &kept {
+                Some((_, from)) if limits.restarts && !spent => kicks.kick(p, from),
+                _ => None,
+            };
+            let Some(kicked) = kicked else {
+                return Ok(better_kept(best, orders, kept, stats));
+            };
+            *orders = kicked;
+            chains_into(p, orders, &mut chains);
+            stats.evaluations += 1;
+            stats.cells += cells(orders);
+            stats.restarts += 1;
+            best = eval(conflicts, orders, &chains, true)?;
+            conflicts.incumbent(orders, &chains)?;
+            depth = 1;
         }
+    }
+}
+
+/// The better of the search's incumbent (`cost`, `orders`) and the best local optimum kept,
+/// written into `orders`, with `stats`.
+fn better_kept(
+    cost: SafeCost,
+    orders: &mut [Vec<usize>; BOOMS],
+    kept: Option<(SafeCost, [Vec<usize>; BOOMS])>,
+    stats: SafeSearchStats,
+) -> (SafeCost, SafeSearchStats) {
+    match kept {
+        Some((k, from)) if k.better_than(&cost) => {
+            *orders = from;
+            (k, stats)
+        }
+        _ => (cost, stats),
     }
 }
 

@@ -61,6 +61,7 @@ fn a_hole_that_blocks_the_other_boom_moves_to_the_start() {
             segment_max: 3,
             max_evaluations: 500,
             max_cells: u64::MAX,
+            restarts: true,
         },
     )
     .expect("search");
@@ -294,6 +295,43 @@ fn a_resume_state_the_candidate_cannot_finish_from_is_walked_from_the_start() {
     );
 }
 
+/// A random round of `n` holes: stay conflicts of each ordered pair with probability
+/// `density`, drill times of 5-25 s and moves of 1-5 s per boom, and each hole on a boom at
+/// random; the problem, its conflicts and the orders.
+fn random_round(
+    n: usize,
+    density: f64,
+    seed: u64,
+) -> (Problem, Vec<Conflict>, [Vec<usize>; BOOMS]) {
+    let unit = |i: u64| unit(seed, i);
+    let mut conflicts = Vec::new();
+    for a in 0..n {
+        for b in 0..n {
+            if a != b && unit((a * n + b) as u64) < density {
+                conflicts.push(Conflict { left: a, right: b });
+            }
+        }
+    }
+    let mut inst = instance(n, conflicts.clone());
+    for (h, hole) in inst.holes.iter_mut().enumerate() {
+        hole.drill_s = [0, 1].map(|k| Some(5.0 + 20.0 * unit(1000 + 10 * h as u64 + k)));
+    }
+    for (k, moves) in inst.moves.iter_mut().enumerate() {
+        for (a, row) in moves.between_s.iter_mut().enumerate() {
+            for (b, m) in row.iter_mut().enumerate() {
+                let key = 2000 + 1000 * k as u64 + (a * n + b) as u64;
+                *m = if a == b { 0.0 } else { 1.0 + 4.0 * unit(key) };
+            }
+        }
+    }
+    let p = Problem::new(&inst).expect("valid");
+    let mut orders: [Vec<usize>; BOOMS] = [Vec::new(), Vec::new()];
+    for h in 0..n {
+        orders[usize::from(unit(5000 + h as u64) < 0.5)].push(h);
+    }
+    (p, conflicts, orders)
+}
+
 proptest::proptest! {
     #![proptest_config(proptest::test_runner::Config::with_cases(96))]
     /// A search that no limit stopped ends in a local optimum of every level of moves: no
@@ -307,38 +345,14 @@ proptest::proptest! {
         seed in 0u64..u64::MAX,
         segment_max in 1usize..4,
     ) {
-        let unit = |i: u64| unit(seed, i);
-        let mut conflicts = Vec::new();
-        for a in 0..n {
-            for b in 0..n {
-                if a != b && unit((a * n + b) as u64) < density {
-                    conflicts.push(Conflict { left: a, right: b });
-                }
-            }
-        }
-        let mut inst = instance(n, conflicts.clone());
-        for (h, hole) in inst.holes.iter_mut().enumerate() {
-            hole.drill_s = [0, 1].map(|k| Some(5.0 + 20.0 * unit(1000 + 10 * h as u64 + k)));
-        }
-        for (k, moves) in inst.moves.iter_mut().enumerate() {
-            for (a, row) in moves.between_s.iter_mut().enumerate() {
-                for (b, m) in row.iter_mut().enumerate() {
-                    let key = 2000 + 1000 * k as u64 + (a * n + b) as u64;
-                    *m = if a == b { 0.0 } else { 1.0 + 4.0 * unit(key) };
-                }
-            }
-        }
-        let p = Problem::new(&inst).expect("valid");
-        let mut orders: [Vec<usize>; BOOMS] = [Vec::new(), Vec::new()];
-        for h in 0..n {
-            orders[usize::from(unit(5000 + h as u64) < 0.5)].push(h);
-        }
+        let (p, conflicts, mut orders) = random_round(n, density, seed);
         let mut oracle = StaysOnly(conflicts);
         let limits = SafeSearchLimits {
             neighbours: 3,
             segment_max,
             max_evaluations: 1_000_000,
             max_cells: u64::MAX,
+            restarts: false,
         };
         let (cost, stats) = improve_safe(&p, &mut oracle, &mut orders, limits).expect("search");
         proptest::prop_assert!(!stats.stopped_by_limit);
@@ -417,9 +431,61 @@ fn the_gather_move_puts_the_holes_only_a_parked_partner_allows_where_the_parks_a
         segment_max: 3,
         max_evaluations: 10_000,
         max_cells: u64::MAX,
+        restarts: false,
     };
     let (cost, stats) = improve_safe(&p, &mut oracle, &mut orders, limits).expect("search");
     assert!(cost.parks_enforced, "{orders:?} {cost:?}");
     assert!(stats.gathered > 0, "{stats:?}");
     assert!(orders[1].iter().all(|&h| h != 5 && h != 6), "{orders:?}");
+}
+
+/// The search of `round` from its orders with restarts or without, 3,000 candidates.
+fn search_round(
+    round: &(Problem, Vec<Conflict>, [Vec<usize>; BOOMS]),
+    restarts: bool,
+) -> (SafeCost, SafeSearchStats, [Vec<usize>; BOOMS]) {
+    let (p, conflicts, orders) = round;
+    let mut orders = orders.clone();
+    let limits = SafeSearchLimits {
+        neighbours: 3,
+        segment_max: 3,
+        max_evaluations: 3_000,
+        max_cells: u64::MAX,
+        restarts,
+    };
+    let mut oracle = StaysOnly(conflicts.clone());
+    let (cost, stats) = improve_safe(p, &mut oracle, &mut orders, limits).expect("search");
+    let exact = safe_cost(p, &mut oracle, &orders).expect("cost");
+    assert_eq!(
+        cost, exact,
+        "the cost returned is that of the orders returned"
+    );
+    (cost, stats, orders)
+}
+
+#[test]
+fn restarts_never_lose_the_first_local_optimum_and_often_beat_it() {
+    // The search with restarts follows the one without up to its local optimum, so it is
+    // never worse; over these random rounds the kicks find better orders in some.
+    let (mut better, mut restarted) = (0, 0);
+    for seed in 0..40 {
+        let round = random_round(10, 0.4, seed);
+        let (plain, plain_stats, _) = search_round(&round, false);
+        let (with, stats, orders) = search_round(&round, true);
+        assert!(
+            !plain.better_than(&with),
+            "seed {seed}: {plain:?} beats {with:?}"
+        );
+        assert!(
+            !plain_stats.stopped_by_limit,
+            "seed {seed}: {plain_stats:?}"
+        );
+        let mut all: Vec<usize> = orders.iter().flatten().copied().collect();
+        all.sort_unstable();
+        assert_eq!(all, (0..10).collect::<Vec<_>>());
+        restarted += usize::from(stats.restarts > 0);
+        better += usize::from(with.better_than(&plain));
+    }
+    assert_eq!(restarted, 40);
+    assert!(better >= 20, "restarts improved {better} of 40 rounds");
 }

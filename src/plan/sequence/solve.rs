@@ -47,6 +47,10 @@ pub struct SearchSettings {
     /// Progress-grid cells the safe-timeline search may time, summed over its candidates
     /// (a round of m and m' holes costs (2m + 3)(2m' + 3) per candidate). Default 60 000 000.
     pub timeline_cells: u64,
+    /// Whether the safe-timeline search, once it ends in a local optimum with budget left,
+    /// restarts from the best one with kicks until the budget is spent (iterated local
+    /// search; deterministic). Default true.
+    pub timeline_restarts: bool,
     /// Whether the safe-timeline search's candidates reuse what timing the incumbent found:
     /// whether their round can still be finished, in the corner of the progress grid they
     /// share with the incumbent (the same answers, found once), and the first steps of the
@@ -68,6 +72,7 @@ impl Default for SearchSettings {
             lp_check: true,
             timeline_evaluations: 4_000,
             timeline_cells: 60_000_000,
+            timeline_restarts: true,
             timeline_reuse: true,
         }
     }

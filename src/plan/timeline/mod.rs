@@ -154,6 +154,7 @@ pub(crate) fn safe_timeline(
         segment_max: req.settings.search.segment_max,
         max_evaluations: req.settings.search.timeline_evaluations,
         max_cells: req.settings.search.timeline_cells,
+        restarts: req.settings.search.timeline_restarts,
     };
     let (mut searched, mut search, mut from_apart) = (None, SafeSearchStats::default(), false);
     let mut other_search = SafeSearchStats::default();
