@@ -8,10 +8,15 @@ fn unit(seed: u64, i: u64) -> f64 {
     crate::plan::sequence::grid::tests::unit(seed, 0, i as usize)
 }
 
-/// Stay-against-stay conflicts of instance holes, nothing else.
-struct StaysOnly(Vec<Conflict>);
+/// Stay-against-stay conflicts, and the left boom's park against the right boom's stays at
+/// some holes.
+struct WithParks {
+    stays: Vec<Conflict>,
+    /// Holes whose stay on the right boom the left boom's park blocks.
+    left_park_blocks: Vec<usize>,
+}
 
-impl ChainConflicts for StaysOnly {
+impl ChainConflicts for WithParks {
     type Error = ();
     fn table(
         &mut self,
@@ -22,10 +27,13 @@ impl ChainConflicts for StaysOnly {
         use crate::plan::sequence::events::Activity;
         Ok(ConflictTable::from_fn(chains, |a, b| {
             match (chains[0].activity(a), chains[1].activity(b)) {
-                (Activity::Stay(i), Activity::Stay(j)) => self.0.contains(&Conflict {
+                (Activity::Stay(i), Activity::Stay(j)) => self.stays.contains(&Conflict {
                     left: orders[0][i],
                     right: orders[1][j],
                 }),
+                (Activity::Park, Activity::Stay(j)) => {
+                    self.left_park_blocks.contains(&orders[1][j])
+                }
                 _ => false,
             }
         }))
@@ -33,6 +41,14 @@ impl ChainConflicts for StaysOnly {
 
     fn bad_moves(&self, _orders: &[Vec<usize>; BOOMS]) -> usize {
         0
+    }
+}
+
+/// Stay-against-stay conflicts of instance holes, nothing else.
+fn stays_only(stays: Vec<Conflict>) -> WithParks {
+    WithParks {
+        stays,
+        left_park_blocks: Vec::new(),
     }
 }
 
@@ -48,7 +64,7 @@ fn a_hole_that_blocks_the_other_boom_moves_to_the_start() {
     let inst = instance(7, conflicts.clone());
     let p = Problem::new(&inst).expect("valid");
     let mut orders = [vec![4, 5, 0, 6], vec![1, 2, 3]];
-    let mut oracle = StaysOnly(conflicts);
+    let mut oracle = stays_only(conflicts);
     let chains = chains_of(&p, &orders);
     let mut t0 = oracle.table(&orders, &chains, true).expect("table");
     let start = walk_cost(&chains, &mut t0);
@@ -346,7 +362,7 @@ proptest::proptest! {
         segment_max in 1usize..4,
     ) {
         let (p, conflicts, mut orders) = random_round(n, density, seed);
-        let mut oracle = StaysOnly(conflicts);
+        let mut oracle = stays_only(conflicts);
         let limits = SafeSearchLimits {
             neighbours: 3,
             segment_max,
@@ -366,42 +382,6 @@ proptest::proptest! {
             let c = safe_cost(&p, &mut oracle, &cand).expect("cost");
             proptest::prop_assert!(!c.better_than(&cost), "{:?} beats {:?}: {:?}", cand, orders, c);
         }
-    }
-}
-
-/// Stay-against-stay conflicts, and the left boom's park against the right boom's stays at
-/// some holes.
-struct WithParks {
-    stays: Vec<Conflict>,
-    /// Holes whose stay on the right boom the left boom's park blocks.
-    left_park_blocks: Vec<usize>,
-}
-
-impl ChainConflicts for WithParks {
-    type Error = ();
-    fn table(
-        &mut self,
-        orders: &[Vec<usize>; BOOMS],
-        chains: &[BoomChain; BOOMS],
-        _exact: bool,
-    ) -> Result<ConflictTable, ()> {
-        use crate::plan::sequence::events::Activity;
-        Ok(ConflictTable::from_fn(chains, |a, b| {
-            match (chains[0].activity(a), chains[1].activity(b)) {
-                (Activity::Stay(i), Activity::Stay(j)) => self.stays.contains(&Conflict {
-                    left: orders[0][i],
-                    right: orders[1][j],
-                }),
-                (Activity::Park, Activity::Stay(j)) => {
-                    self.left_park_blocks.contains(&orders[1][j])
-                }
-                _ => false,
-            }
-        }))
-    }
-
-    fn bad_moves(&self, _orders: &[Vec<usize>; BOOMS]) -> usize {
-        0
     }
 }
 
@@ -453,7 +433,7 @@ fn search_round(
         max_cells: u64::MAX,
         restarts,
     };
-    let mut oracle = StaysOnly(conflicts.clone());
+    let mut oracle = stays_only(conflicts.clone());
     let (cost, stats) = improve_safe(p, &mut oracle, &mut orders, limits).expect("search");
     let exact = safe_cost(p, &mut oracle, &orders).expect("cost");
     assert_eq!(
