@@ -34,7 +34,7 @@ impl SafeCost {
     };
 
     /// Whether no cost with `bad_moves` and finishes at least `floor_s` (each boom's chain
-    /// without waits, [`chain_floor_s`]) can be [`Self::better_than`] `self`: the walk
+    /// without waits, [`super::chain_floor_s`]) can be [`Self::better_than`] `self`: the walk
     /// only adds waits, so its finishes are at least the floors. Such a candidate need not
     /// be walked; the verdict is the walk's, so the search takes the same path (until a
     /// limit stops it: a candidate dropped here costs no grid cells, so a search stopped by
