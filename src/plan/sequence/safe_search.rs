@@ -26,8 +26,9 @@
 //! - **swap**: the hole and one of its nearest holes on the other boom trade places;
 //! - **2-opt**: the run between the hole and one of its nearest holes on the same boom is
 //!   reversed;
-//! - **gather** (`safe_search/gather.rs`), once per pass: the holes that conflict with every hole of
-//!   the other boom, which only a parked partner allows, go together to an end of the round.
+//! - **gather** (`safe_search/gather.rs`), once per pass: the holes that conflict with
+//!   every hole of the other boom, which only a parked partner allows, go together to an
+//!   end of the round.
 //!
 //! **Levels** (variable neighbourhood descent). A pass tries one level of moves: level 1 is
 //! the single-hole relocations, the swaps, the 2-opt moves and the gather move; level L > 1
@@ -293,6 +294,13 @@ pub struct SafeSearchLimits {
     pub restarts: bool,
 }
 
+impl SafeSearchLimits {
+    /// Whether the search that did `stats` has spent its candidates or its grid cells.
+    fn spent(&self, stats: &SafeSearchStats) -> bool {
+        stats.evaluations >= self.max_evaluations || stats.cells >= self.max_cells
+    }
+}
+
 /// Improves `orders` in place; returns their cost and what the search did.
 pub fn improve_safe<C: ChainConflicts>(
     p: &Problem,
@@ -333,17 +341,7 @@ pub fn improve_safe<C: ChainConflicts>(
     let mut kicks = Kicks::default();
     loop {
         stats.passes += 1;
-        let level = if depth == 1 {
-            Level {
-                runs: (1, 1),
-                others: true,
-            }
-        } else {
-            Level {
-                runs: (depth, depth),
-                others: false,
-            }
-        };
+        let level = Level::at(depth);
         let mut improved = false;
         // The pass's items: each hole, then (on the first level) the gather move.
         for item in 0..=p.n {
@@ -355,7 +353,7 @@ pub fn improve_safe<C: ChainConflicts>(
             let hole = (item < p.n).then_some(item);
             let moves = hole.map(|h| Candidates::new(p, orders, &near, h, level));
             for cand in gathered.into_iter().chain(moves.into_iter().flatten()) {
-                if stats.evaluations >= limits.max_evaluations || stats.cells >= limits.max_cells {
+                if limits.spent(&stats) {
                     stats.stopped_by_limit = true;
                     return Ok(better_kept(best, orders, kept, stats));
                 }
@@ -398,10 +396,8 @@ pub fn improve_safe<C: ChainConflicts>(
             if kept.as_ref().is_none_or(|(k, _)| best.better_than(k)) {
                 kept = Some((best, orders.clone()));
             }
-            let spent =
-                stats.evaluations >= limits.max_evaluations || stats.cells >= limits.max_cells;
             let kicked = match &kept {
-                Some((_, from)) if limits.restarts && !spent => kicks.kick(p, from),
+                Some((_, from)) if limits.restarts && !limits.spent(&stats) => kicks.kick(p, from),
                 _ => None,
             };
             let Some(kicked) = kicked else {

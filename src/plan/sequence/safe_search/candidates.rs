@@ -37,6 +37,15 @@ pub(super) struct Level {
 }
 
 impl Level {
+    /// The search's level `depth`: 1 is the single-hole relocations, the swaps and the
+    /// 2-opt moves; L > 1 the relocations of runs of L holes.
+    pub(super) fn at(depth: usize) -> Level {
+        Level {
+            runs: (depth, depth),
+            others: depth == 1,
+        }
+    }
+
     /// Every move: runs of 1 to `segment_max` holes (at least 1), swaps and 2-opt.
     #[cfg(test)]
     pub(super) fn all(segment_max: usize) -> Level {
