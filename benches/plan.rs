@@ -36,6 +36,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use jumbo::face::Face;
 use jumbo::ik::{IkOptions, Task, diagnose};
 use jumbo::kinematics::Pose;
+use jumbo::locate::contact::bit_contacts_in_face;
 use jumbo::locate::{Inputs, Method, RootRule, locate};
 use jumbo::obs::Observation;
 use jumbo::pattern::{Hole, HoleKind, Limits, Pattern, check, parse};
@@ -114,13 +115,15 @@ impl Paper {
         })
     }
 
-    /// Dual locate: T_C^G and how far the face is ahead on the left, mm.
-    fn locate(&self) -> (Pose, f64) {
+    /// Dual locate: T_C^G and the face through the two bits, as `jumbo plan` takes them.
+    fn locate(&self) -> (Pose, Face) {
         let loc = locate(&self.inputs(), &Method::Dual(RootRule::Agreement))
             .expect("the paper's readings locate");
+        let [a, b] =
+            bit_contacts_in_face(&self.rig, &loc, &self.park()).expect("dual gives a full pose");
         (
             loc.carriage_in_face.expect("dual gives a full pose"),
-            loc.left_ahead.expect("dual gives the face's skew"),
+            Face::through_points(a, b),
         )
     }
 
@@ -136,16 +139,17 @@ impl Paper {
         park: &[JointVector; 2],
         settings: &PlanningSettings,
     ) -> Planned {
-        let (pose, left_ahead) = self.locate();
+        let (pose, face) = self.locate();
         let request = PlanRequest {
             rig: &self.rig,
             site: &self.site,
             pattern,
             carriage_in_face: pose,
-            left_ahead_mm: left_ahead,
+            face,
             method: "dual",
             park: *park,
             settings,
+            warnings: Vec::new(),
         };
         plan(&request).expect("the pattern plans")
     }
@@ -466,8 +470,7 @@ fn measure(paper: &Paper, name: &str, pattern: &Pattern, park: &[JointVector; 2]
 /// the pipeline does (same options, same public clearance model), timing reached and
 /// unreached (hole, boom) pairs apart and naming the solids that make the conflicts.
 fn explain(paper: &Paper, name: &str, pattern: &Pattern, planned: &Planned) {
-    let (pose, left_ahead) = paper.locate();
-    let face = Face::through_lasers(paper.site.laser_left, paper.site.laser_right, left_ahead);
+    let (pose, face) = paper.locate();
     let holes = place(pattern, &face);
     let opts = planner_ik(&paper.rig);
     let model = clearance_model(paper, &pose, &face);
@@ -686,8 +689,7 @@ fn bench(c: &mut Criterion) {
     let park = paper.park();
     let default = default_pattern();
 
-    let (pose, left_ahead) = paper.locate();
-    let face = Face::through_lasers(paper.site.laser_left, paper.site.laser_right, left_ahead);
+    let (pose, face) = paper.locate();
     let t = Instant::now();
     let map = reach_map(
         &paper.rig,

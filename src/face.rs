@@ -1,7 +1,7 @@
 //! The face as located: a plane through the two bit-contact points, level in the vertical.
 //!
-//! Locating gives the face position at each laser: Z_G = 0 at the left laser and
-//! Z_G = −left_ahead at the right one. With no third point measured, the face is taken as the
+//! Locating gives where each aligned boom's bit touches the face
+//! ([`crate::locate::contact`]). With no third point measured, the face is taken as the
 //! plane through those two points that contains the vertical, so Z varies linearly with X_G:
 //! the paper's face is 105.9 mm further ahead on the left.
 
@@ -25,7 +25,22 @@ impl Face {
         }
     }
 
-    /// The face through Z_G = 0 at the left laser point and Z_G = −`left_ahead` at the right.
+    /// The vertical plane through the points `a` and `b` of {G} (the two bit contacts).
+    pub fn through_points(a: Vector3<f64>, b: Vector3<f64>) -> Face {
+        let dx = a.x - b.x;
+        let dz_dx = if dx.abs() > 1e-9 {
+            (a.z - b.z) / dx
+        } else {
+            0.0
+        };
+        Face {
+            z_at_origin: a.z - dz_dx * a.x,
+            dz_dx,
+        }
+    }
+
+    /// The face through Z_G = 0 at the left laser point and Z_G = −`left_ahead` at the right:
+    /// the face of a scene whose truth is given at the laser points (the what-if's).
     pub fn through_lasers(left: Vector2<f64>, right: Vector2<f64>, left_ahead: f64) -> Face {
         let dx = left.x - right.x;
         let dz_dx = if dx.abs() > 1e-9 {

@@ -5,9 +5,12 @@
 mod common;
 
 use common::{Scene, carriage_in_face, ideal_readings};
+use jumbo::face::Face;
+use jumbo::locate::contact::bit_contacts_in_face;
 use jumbo::locate::{FusedOptions, Inputs, Location, Method, RootRule, locate};
-use jumbo::rig::paper_rig;
+use jumbo::rig::{Side, paper_rig};
 use jumbo::site::paper_site;
+use nalgebra::{Point3, Translation3};
 use proptest::prelude::*;
 
 fn check(
@@ -80,6 +83,32 @@ proptest! {
                 continue;
             }
             check(&loc, &truth, &s, rig.carriage_height)?;
+            // The plan's face is the plane through the two bit contacts as located. Carried
+            // into the true face frame by truth · located⁻¹ (what the rig does with a plan),
+            // every point of it lies on the true face: the plane through the bits where they
+            // truly touch it (the scene aims each bit at its side's face depth).
+            let alignment = [
+                rig.left.joints_from_readings(&left).map_err(|e| TestCaseError::fail(e.to_string()))?,
+                rig.right.joints_from_readings(&right).map_err(|e| TestCaseError::fail(e.to_string()))?,
+            ];
+            let [a, b] = bit_contacts_in_face(&rig, &loc, &alignment)
+                .ok_or_else(|| TestCaseError::fail("no bit contacts"))?;
+            let planned = Face::through_points(a, b);
+            let true_bits = Side::BOTH.map(|side| {
+                let k = usize::from(side == Side::Right);
+                let boom = rig.boom(side);
+                (truth * Translation3::from(boom.base_in_carriage) * boom.feed_in_base(&alignment[k]) * Point3::origin()).coords
+            });
+            let face = Face::through_points(true_bits[0], true_bits[1]);
+            let located = loc.carriage_in_face.ok_or_else(|| TestCaseError::fail("no pose"))?;
+            let to_true = truth * located.inverse();
+            for x in [-2000.0, 0.0, 2000.0] {
+                for y in [500.0, 1800.0, 3000.0] {
+                    let p = to_true * Point3::new(x, y, planned.z_at(x));
+                    let off = p.z - face.z_at(p.x);
+                    prop_assert!(off.abs() < 0.05, "{}: ({x}, {y}) of the plan's face is {off} mm off the true face", loc.method);
+                }
+            }
         }
     }
 }

@@ -72,19 +72,19 @@ fn compare_with_full_plan(scenario: &jumbo::whatif::Scenario, same_sequence: boo
         site: &site,
         pattern: &pattern,
         carriage_in_face: pose,
-        left_ahead_mm: scenario.left_ahead_mm,
+        face: scenario.face(&site),
         method: "dual",
         park,
         settings: &rig.planning,
+        warnings: Vec::new(),
     };
     let full = plan(&req).unwrap();
     let face = Face::through_lasers(site.laser_left, site.laser_right, scenario.left_ahead_mm);
     let ours = replan(&ctx, &pose, &face, &park).unwrap();
-    for (i, d) in full.depth.holes.iter().enumerate() {
+    for (i, l) in full.lengths_mm.iter().enumerate() {
         assert!(
-            (d.length_mm - ours.lengths_mm[i]).abs() < 1e-6,
-            "hole {i}: {} vs {}",
-            d.length_mm,
+            (l - ours.lengths_mm[i]).abs() < 1e-6,
+            "hole {i}: {l} vs {}",
             ours.lengths_mm[i]
         );
     }
@@ -142,10 +142,11 @@ fn at_the_nominal_scenario_the_safe_makespan_is_the_full_plans() {
         site: &site,
         pattern: &pattern,
         carriage_in_face: pose,
-        left_ahead_mm: scenario.left_ahead_mm,
+        face: scenario.face(&site),
         method: "nominal",
         park: ctx.nominal.park,
         settings: &rig.planning,
+        warnings: Vec::new(),
     };
     let full = plan(&req).unwrap();
     let face = Face::through_lasers(site.laser_left, site.laser_right, 0.0);

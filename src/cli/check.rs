@@ -1,11 +1,13 @@
-//! `jumbo check PLAN.ron`: re-verify a plan against the rig, independently of the planner.
-//! Exit 0 when it passes, 1 naming every failing hole and reason, 2 for an unreadable file.
+//! `jumbo check PLAN.ron`: re-verify a plan against the rig, independently of the planner;
+//! the gate before a plan goes to the rig. Exit 0 when it passes, 1 naming every failing
+//! hole, field and reason, 2 for an unreadable file, 3 for a consistent plan of a round that
+//! is not blastable (unless `--allow-incomplete`).
 
 use std::path::PathBuf;
 
 use clap::Args;
 use jumbo::plan::check::{CheckTolerances, check};
-use jumbo::plan::file::PlanFile;
+use jumbo::plan::file::{PLAN_SCHEMA, PlanFile};
 
 use super::error::CliError;
 use super::inputs::{load_rig, read_text};
@@ -19,6 +21,17 @@ pub struct CheckArgs {
     /// Rig description (RON). Default: the paper's rig.
     #[arg(long, value_name = "FILE")]
     pub rig: Option<PathBuf>,
+    /// Accept a plan whose round is not blastable (written by `jumbo plan
+    /// --allow-incomplete`) when it is otherwise correct. Without it such a plan exits 3.
+    #[arg(long)]
+    pub allow_incomplete: bool,
+}
+
+/// A plan file's schema, whatever else it holds.
+#[derive(serde::Deserialize)]
+#[serde(rename = "Plan")]
+struct SchemaOnly {
+    schema: u32,
 }
 
 /// Runs `jumbo check`.
@@ -26,24 +39,49 @@ pub fn run(a: &CheckArgs) -> Result<(), CliError> {
     let rig = load_rig(a.rig.as_deref())?;
     let text = read_text(&a.plan)?;
     let name = a.plan.display().to_string();
+    // The schema first: a plan of another schema is bad input, whatever its fields.
+    if let Ok(v) = jumbo::ron_text::parse::<SchemaOnly>(&text, &name)
+        && v.schema != PLAN_SCHEMA
+    {
+        return Err(CliError::input(format!(
+            "{name}: plan schema {} is not the supported {PLAN_SCHEMA}; plan the round again with this jumbo",
+            v.schema
+        )));
+    }
     let plan: PlanFile =
         jumbo::ron_text::parse(&text, &name).map_err(|e| CliError::ron(&e, &text))?;
     let failures = check(&plan, &rig, &CheckTolerances::default());
-    if failures.is_empty() {
-        outln!(
-            "{name}: plan OK: {} holes on rig {}, makespan {:.1} s",
-            plan.holes.len(),
-            rig.id,
-            plan.summary.makespan_s
-        );
-        return Ok(());
+    let (verdict, invalid): (Vec<_>, Vec<_>) = failures.iter().partition(|f| f.is_verdict());
+    if let Some(first) = invalid.first() {
+        for f in &invalid {
+            eprintln!("{name}: {f}");
+        }
+        return Err(CliError::Failed(format!(
+            "{name}: {} check failures; first: {first}",
+            invalid.len()
+        )));
     }
-    for f in &failures {
-        eprintln!("{name}: {f}");
+    for w in &plan.warnings {
+        outln!("{name}: warning [{}]: {}", w.code, w.message);
     }
-    Err(CliError::Failed(format!(
-        "{name}: {} check failures; first: {}",
-        failures.len(),
-        failures[0]
-    )))
+    match verdict.first() {
+        Some(v) if !a.allow_incomplete => Err(CliError::NotBlastable(format!(
+            "{name}: the plan is consistent, but {v}; --allow-incomplete accepts it"
+        ))),
+        _ => {
+            let note = if plan.blastable {
+                ""
+            } else {
+                " (NOT BLASTABLE: accepted with --allow-incomplete)"
+            };
+            outln!(
+                "{name}: plan OK{note}: {} holes on rig {}, makespan {:.1} s, round {:.1} s",
+                plan.holes.len(),
+                rig.id,
+                plan.summary.makespan_s,
+                plan.summary.round_s
+            );
+            Ok(())
+        }
+    }
 }

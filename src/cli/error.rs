@@ -17,6 +17,10 @@ pub enum CliError {
     #[error("{0}")]
     #[allow(dead_code)] // used by commands that write files
     Failed(String),
+    /// The round cannot be blasted as planned (cut or relief holes lost, no safe timing):
+    /// exit code 3.
+    #[error("{0}")]
+    NotBlastable(String),
 }
 
 impl CliError {
@@ -45,6 +49,7 @@ impl CliError {
         match self {
             CliError::Input { .. } => 2,
             CliError::Failed(_) => 1,
+            CliError::NotBlastable(_) => 3,
         }
     }
 
@@ -52,7 +57,7 @@ impl CliError {
     pub fn snippet(&self) -> Option<&str> {
         match self {
             CliError::Input { snippet, .. } => snippet.as_deref(),
-            CliError::Failed(_) => None,
+            CliError::Failed(_) | CliError::NotBlastable(_) => None,
         }
     }
 }

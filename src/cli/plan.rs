@@ -4,9 +4,11 @@
 use std::path::PathBuf;
 
 use clap::Args;
+use jumbo::face::Face;
+use jumbo::locate::contact::bit_contacts_in_face;
 use jumbo::plan::check::{CheckTolerances, check};
 use jumbo::plan::file::PlanFile;
-use jumbo::plan::pipeline::{PlanRequest, Planned, plan};
+use jumbo::plan::pipeline::{PlanError, PlanRequest, Planned, plan};
 use jumbo::render::{SvgOptions, plan_scene, to_svg};
 use jumbo::rig::Side;
 use nalgebra::Vector2;
@@ -17,7 +19,7 @@ use super::inputs::{SourceArgs, load};
 use super::out::outln;
 use super::pattern_file::{LimitArgs, load as load_pattern, load_text};
 use super::pose::{PoseMethod, inputs, locate_pose};
-use super::write::write_atomic;
+use super::write::{write_all_atomic, write_atomic};
 
 /// The default pattern: the paper's roadway with a burn cut.
 const DEFAULT_PATTERN: &str = include_str!("../../patterns/paper-roadway-burn.ron");
@@ -45,6 +47,11 @@ pub struct PlanArgs {
     /// Write the assembled depth QP and the schedule instance as JSON into this directory.
     #[arg(long, value_name = "DIR")]
     pub dump_problem: Option<PathBuf>,
+    /// Write the plan even when cut or relief holes cannot be drilled; it is marked
+    /// `blastable: false`, and `check` refuses it unless given the same flag. Without it
+    /// such a round exits 3 and writes nothing.
+    #[arg(long)]
+    pub allow_incomplete: bool,
     #[command(flatten)]
     pub limits: LimitArgs,
 }
@@ -73,21 +80,43 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
         r.and_then(|r| loaded.rig.boom(side).joints_from_readings(&r).ok())
             .unwrap_or_else(|| loaded.rig.boom(side).reference())
     });
+    // The face through the two bits as they touched it while aligned.
+    let face = bit_contacts_in_face(&loaded.rig, &located.location, &park)
+        .map(|[l, r]| Face::through_points(l, r))
+        .ok_or_else(|| CliError::Failed("the method gave no full pose".into()))?;
     let request = PlanRequest {
         rig: &loaded.rig,
         site: &loaded.site,
         pattern,
         carriage_in_face: located.carriage_in_face,
-        left_ahead_mm: located.left_ahead_mm,
+        face,
         method: located.location.method,
         park,
         settings: &loaded.rig.planning,
+        warnings: Vec::new(),
     };
-    let planned = plan(&request).map_err(|e| CliError::Failed(e.to_string()))?;
+    let planned = plan(&request).map_err(|e| match e {
+        PlanError::Unsafe(_) => CliError::NotBlastable(format!(
+            "the round cannot be drilled safely as planned, nothing written: {e}"
+        )),
+        PlanError::NoneReachable(lost) => CliError::NotBlastable(format!(
+            "no hole of the pattern can be drilled from this pose, nothing written; {}",
+            lost.iter()
+                .take(3)
+                .map(|u| format!("{}: {}", u.id, u.reason))
+                .collect::<Vec<_>>()
+                .join("; ")
+        )),
+        e => CliError::Failed(e.to_string()),
+    })?;
     if let Some(dir) = &a.dump_problem {
         dump(dir, &planned)?;
     }
-    let failures = check(&planned.file, &loaded.rig, &CheckTolerances::default());
+    let tolerances = CheckTolerances::default();
+    let failures: Vec<_> = check(&planned.file, &loaded.rig, &tolerances)
+        .into_iter()
+        .filter(|f| !f.is_verdict())
+        .collect();
     if let Some(first) = failures.first() {
         let more = if failures.len() > 1 {
             format!(" (and {} more)", failures.len() - 1)
@@ -98,14 +127,16 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
             "the plan failed its own check, nothing written: {first}{more}"
         )));
     }
-    if let Some(path) = &a.output {
-        let text = jumbo::plan::file::to_ron(&planned.file)
+    let file = &planned.file;
+    let write = file.blastable || a.allow_incomplete;
+    let mut outputs = Vec::new();
+    if let (Some(path), true) = (&a.output, write) {
+        let text = jumbo::plan::file::to_ron(file)
             .map_err(|e| CliError::Failed(format!("cannot serialise the plan: {e}")))?;
-        write_atomic(path, &text)?;
+        outputs.push((path.clone(), text));
     }
-    if let Some(path) = &a.svg {
-        let missing: Vec<(String, Vector2<f64>)> = planned
-            .file
+    if let (Some(path), true) = (&a.svg, write) {
+        let missing: Vec<(String, Vector2<f64>)> = file
             .summary
             .unreachable
             .iter()
@@ -117,17 +148,39 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
                     .map(|h| (u.id.clone(), h.collar_in_face_mm))
             })
             .collect();
-        write_atomic(
-            path,
-            &to_svg(&plan_scene(&planned.file, &missing), &SvgOptions::default()),
-        )?;
+        outputs.push((
+            path.clone(),
+            to_svg(&plan_scene(file, &missing), &SvgOptions::default()),
+        ));
     }
+    write_all_atomic(&outputs)?;
     if a.json {
-        outln!("{}", plan_json(&planned.file));
+        outln!("{}", plan_json(file));
     } else {
-        print_report(&planned, a);
+        print_report(&planned, a, write);
     }
-    Ok(())
+    if file.blastable {
+        return Ok(());
+    }
+    let lost = lost_holes(file);
+    if a.allow_incomplete {
+        return Ok(());
+    }
+    Err(CliError::NotBlastable(format!(
+        "the round cannot be blasted: {} cut/relief holes cannot be drilled ({}); no plan written (--allow-incomplete writes it, marked not blastable)",
+        lost.len(),
+        lost.join(", ")
+    )))
+}
+
+/// The ids of the cut and relief holes a plan lost.
+fn lost_holes(p: &PlanFile) -> Vec<&str> {
+    p.summary
+        .unreachable
+        .iter()
+        .filter(|u| u.kind.is_cut_family())
+        .map(|u| u.id.as_str())
+        .collect()
 }
 
 fn dump(dir: &std::path::Path, planned: &Planned) -> Result<(), CliError> {
@@ -158,16 +211,19 @@ pub fn plan_json(p: &PlanFile) -> serde_json::Value {
         })
         .collect();
     json!({
+        "blastable": p.blastable,
+        "warnings": p.warnings.iter().map(|w| json!({"code": w.code, "message": w.message})).collect::<Vec<_>>(),
+        "lost": lost_holes(p),
         "pose": p.carriage_in_face,
         "holes": holes,
         "makespan_s": p.summary.makespan_s,
         "lower_bound_s": p.summary.lower_bound_s,
         "min_clearance_mm": p.summary.min_clearance_mm,
-        "unreachable": p.summary.unreachable.iter().map(|u| json!({"id": u.id, "reason": u.reason})).collect::<Vec<_>>(),
+        "unreachable": p.summary.unreachable.iter().map(|u| json!({"id": u.id, "kind": u.kind.name(), "reason": u.reason})).collect::<Vec<_>>(),
     })
 }
 
-fn print_report(planned: &Planned, a: &PlanArgs) {
+fn print_report(planned: &Planned, a: &PlanArgs, written: bool) {
     let p = &planned.file;
     let s = &p.summary;
     outln!(
@@ -176,6 +232,17 @@ fn print_report(planned: &Planned, a: &PlanArgs) {
         p.rig_id,
         p.method
     );
+    if p.blastable {
+        outln!("  verdict: blastable (every cut and relief hole is planned)");
+    } else {
+        outln!(
+            "  verdict: NOT BLASTABLE: cut/relief holes that cannot be drilled: {}",
+            lost_holes(p).join(", ")
+        );
+    }
+    for w in &p.warnings {
+        outln!("  warning [{}]: {}", w.code, w.message);
+    }
     outln!(
         "  {} holes planned, {} unreachable; makespan {:.1} s, lower bound {:.1} s (gap {:.1} %)",
         p.holes.len(),
@@ -274,9 +341,6 @@ fn print_report(planned: &Planned, a: &PlanArgs) {
     for u in &s.unreachable {
         outln!("  unreachable {}: {}", u.id, u.reason);
     }
-    for w in &s.motion_warnings {
-        outln!("  motion warning: {w}");
-    }
     outln!(
         "  {:>5} {:>8} {:>5} {:>4} {:>9} {:>9} {:>9} {:>9} {:>10}",
         "hole",
@@ -308,7 +372,13 @@ fn print_report(planned: &Planned, a: &PlanArgs) {
             h.clearance_mm
         );
     }
-    if let Some(o) = &a.output {
-        outln!("  plan written to {} (checked)", o.display());
+    match (&a.output, written) {
+        (Some(o), true) if p.blastable => outln!("  plan written to {} (checked)", o.display()),
+        (Some(o), true) => outln!(
+            "  plan written to {} (checked, marked not blastable)",
+            o.display()
+        ),
+        (Some(_), false) => outln!("  no plan written: the round is not blastable"),
+        (None, _) => {}
     }
 }

@@ -2,12 +2,14 @@
 //!
 //! One file per method: [`dual`] (the paper's, eq. 7-11), [`fused`] (one rigid pose fitted
 //! to both booms' ten alignment conditions), [`single`] (the original one-boom method) and
-//! [`total_station`] (the survey of Sec. 3.1). [`alignment`] turns one boom's readings into
+//! [`total_station`] (the survey of Sec. 3.1). [`contact`] finds where the aligned bits touch
+//! the face. [`alignment`] turns one boom's readings into
 //! T_C^L at θ = 0, [`triangle`] intersects the two circles, and [`attitude`] reads pitch and
 //! roll off a rotation.
 
 pub mod alignment;
 pub mod attitude;
+pub mod contact;
 pub mod dual;
 pub mod fused;
 pub mod single;

@@ -24,7 +24,6 @@ struct Segment {
     t1: f64,
     from: JointVector,
     to: JointVector,
-    at_park: bool,
     what: String,
 }
 
@@ -59,19 +58,18 @@ fn segments(
     let park = internal(rig, side, &plan.park_joints[k]);
     let mut mine: Vec<&PlannedHole> = plan.holes.iter().filter(|h| h.boom == side).collect();
     mine.sort_by_key(|h| h.order);
-    let still = |t0: f64, t1: f64, q: JointVector, at_park: bool, what: String| Segment {
+    let still = |t0: f64, t1: f64, q: JointVector, what: String| Segment {
         t0,
         t1,
         from: q,
         to: q,
-        at_park,
         what,
     };
     if mine.is_empty() {
-        return vec![still(0.0, f64::INFINITY, park, true, "at park".into())];
+        return vec![still(0.0, f64::INFINITY, park, "at park".into())];
     }
     let [leave, back] = plan.park_times_s[k];
-    let mut out = vec![still(0.0, leave, park, true, "at park".into())];
+    let mut out = vec![still(0.0, leave, park, "at park".into())];
     let mut prev = (park, leave, "park".to_string());
     let moving = |from: JointVector,
                   t0: f64,
@@ -95,7 +93,6 @@ fn segments(
             t1,
             from,
             to,
-            at_park: false,
             what,
         }
     };
@@ -112,18 +109,12 @@ fn segments(
                 ),
             );
         }
-        out.push(still(
-            h.start_s,
-            h.depart_s,
-            q,
-            false,
-            format!("at {}", h.id),
-        ));
+        out.push(still(h.start_s, h.depart_s, q, format!("at {}", h.id)));
         prev = (q, h.depart_s, h.id.clone());
     }
     let what = format!("moving {} -> park", prev.2);
     out.push(moving(prev.0, prev.1, park, back, what, fail));
-    out.push(still(back, f64::INFINITY, park, true, "at park".into()));
+    out.push(still(back, f64::INFINITY, park, "at park".into()));
     for w in out.windows(2) {
         if w[1].t0 < w[0].t0 - tol.time_s {
             fail(
@@ -169,9 +160,6 @@ pub(crate) fn check_timeline(
         let (Some(gl), Some(gr)) = (find(0, mid), find(1, mid)) else {
             continue;
         };
-        if !plan.summary.parks_enforced && (gl.at_park || gr.at_park) {
-            continue;
-        }
         let travel = [gl, gr]
             .iter()
             .enumerate()

@@ -10,7 +10,7 @@ use crate::rig::Side;
 use crate::site::Profile;
 
 /// The plan file's schema version; `check` refuses any other.
-pub const PLAN_SCHEMA: u32 = 2;
+pub const PLAN_SCHEMA: u32 = 3;
 
 /// A whole plan.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -24,12 +24,21 @@ pub struct PlanFile {
     pub pattern: String,
     /// The positioning method that located the carriage.
     pub method: String,
+    /// Whether the round can be blasted as planned: every cut and relief hole of the pattern
+    /// is planned. A plan that is not blastable is only written with `--allow-incomplete`,
+    /// and `check` refuses it unless told the same.
+    pub blastable: bool,
     /// T_C^G, the carriage in the face frame, row-major 4×4, mm.
     pub carriage_in_face: [[f64; 4]; 4],
     /// The located face: Z_G = z_at_origin_mm + dz_dx · X_G.
     pub face: FaceRecord,
     /// The tunnel profile the clearance to rock was checked against.
     pub profile: Profile,
+    /// What the hole lengths were compensated to: the next face and the rod limits.
+    pub depth: DepthRecord,
+    /// The pattern's holes as designed, in the pattern's order: every one of them is either
+    /// planned (`holes`) or listed in `summary.unreachable`, exactly once.
+    pub design: Vec<DesignHole>,
     /// Each boom's joints when the round starts (its laser-alignment configuration):
     /// θ1..θ5 in degrees, d6 in mm; left then right.
     pub park_joints: [[f64; 6]; 2],
@@ -38,8 +47,63 @@ pub struct PlanFile {
     pub park_times_s: [[f64; 2]; 2],
     /// Planned holes in the order they start.
     pub holes: Vec<PlannedHole>,
+    /// What the planner wants the user to know, each under a stable code.
+    pub warnings: Vec<Warning>,
     /// Totals and what could not be planned.
     pub summary: PlanSummary,
+}
+
+/// A warning: a stable code for scripts, and a message for people.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename = "Warning")]
+pub struct Warning {
+    /// Stable, kebab-case: `inconsistent-readings`, `holes-unreachable`, `parks-not-apart`, ...
+    pub code: String,
+    /// One line, with the numbers.
+    pub message: String,
+}
+
+impl Warning {
+    /// A warning under `code`.
+    pub fn new(code: &str, message: impl Into<String>) -> Warning {
+        Warning {
+            code: code.to_string(),
+            message: message.into(),
+        }
+    }
+}
+
+/// The depth compensation's target, as the plan records it for `check`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename = "Depth")]
+pub struct DepthRecord {
+    /// The pattern's design advance, mm.
+    pub round_mm: f64,
+    /// Z_G of the next face (the target plane), mm: one advance ahead of the most advanced
+    /// point of the current face across the profile's width.
+    pub z_target_mm: f64,
+    /// How far cut and relief holes are drilled past the target plane, mm.
+    pub cut_overdrill_mm: f64,
+    /// The rig's drillable lengths `[min, max]`, mm (rod and feed).
+    pub length_bounds_mm: [f64; 2],
+}
+
+/// One hole of the pattern as designed.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename = "Design")]
+pub struct DesignHole {
+    /// The pattern's id.
+    pub id: String,
+    /// The pattern's kind.
+    pub kind: HoleKind,
+    /// Collar (X_G, Y_G) on the design face, mm.
+    pub collar_mm: [f64; 2],
+    /// Unit drill direction, {G}.
+    pub direction: [f64; 3],
+    /// Nominal length, mm.
+    pub length_mm: f64,
+    /// Bit diameter, mm.
+    pub bit_mm: f64,
 }
 
 /// The face plane as stored.
@@ -93,6 +157,8 @@ pub struct PlannedHole {
 pub struct Unplanned {
     /// The pattern's id.
     pub id: String,
+    /// The pattern's kind: a lost cut or relief hole makes the round not blastable.
+    pub kind: HoleKind,
     /// Why no boom drills it.
     pub reason: String,
 }
@@ -103,6 +169,11 @@ pub struct Unplanned {
 pub struct PlanSummary {
     /// When the last hole is finished, s.
     pub makespan_s: f64,
+    /// When both booms are back at park after their last hole, s: the round's time at the
+    /// face.
+    pub round_s: f64,
+    /// Metres drilled by each boom, left then right.
+    pub drilled_m: [f64; 2],
     /// A lower bound on any plan's makespan for the same holes, s.
     pub lower_bound_s: f64,
     /// (makespan − bound) / bound.
@@ -122,13 +193,6 @@ pub struct PlanSummary {
     pub flatness_mm: f64,
     /// Holes no boom can drill.
     pub unreachable: Vec<Unplanned>,
-    /// Moves that come closer to rock or carriage than a margin (reported: timing cannot
-    /// fix them).
-    pub motion_warnings: Vec<String>,
-    /// Whether the times keep the booms apart while one stands at park too (else the
-    /// overlaps are in `motion_warnings`). Absent in older plans: false.
-    #[serde(default)]
-    pub parks_enforced: bool,
 }
 
 /// Activity pairs of the two booms that the timeline keeps apart in time, by kind.

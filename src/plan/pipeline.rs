@@ -22,8 +22,8 @@ use super::depth::{
     DepthError, DepthInput, DepthOutcome, DepthPlan, DepthProblem, HoleInput, assemble, compensate,
 };
 use super::file::{
-    ConflictSummary, FaceRecord, PLAN_SCHEMA, PlanFile, PlanSummary, PlannedHole, Unplanned,
-    pose_rows,
+    ConflictSummary, DepthRecord, DesignHole, FaceRecord, PLAN_SCHEMA, PlanFile, PlanSummary,
+    PlannedHole, Unplanned, Warning, pose_rows,
 };
 use super::moves::motion_clashes;
 use super::pairs::{Posed, conflicts, static_clearance};
@@ -51,14 +51,17 @@ pub struct PlanRequest<'a> {
     pub pattern: &'a Pattern,
     /// T_C^G from locating.
     pub carriage_in_face: Pose,
-    /// How much further the face has advanced at the left laser than at the right, mm.
-    pub left_ahead_mm: f64,
+    /// The located face (the plane through the two bit-contact points,
+    /// [`crate::locate::contact`]).
+    pub face: Face,
     /// The positioning method's name, recorded in the plan.
     pub method: &'a str,
     /// Each boom's joints at the start (the laser-alignment configuration).
     pub park: [JointVector; 2],
     /// Planning constants.
     pub settings: &'a PlanningSettings,
+    /// Warnings from before planning (locating), carried into the plan.
+    pub warnings: Vec<Warning>,
 }
 
 /// Seconds spent in each stage.
@@ -89,8 +92,11 @@ pub struct Planned {
     pub schedule_instance: Instance,
     /// The timeline problem of the chosen orders (for `--dump-problem`).
     pub timeline_problem: TimelineProblem,
-    /// The depth stage's result.
+    /// The depth stage's result, over the drilled holes (see `lengths_mm` for the pattern's).
     pub depth: DepthPlan,
+    /// Per pattern hole, its compensated length, mm; the design length for a hole no boom
+    /// can drill (it was left out of the compensation).
+    pub lengths_mm: Vec<f64>,
     /// The search's schedule, which keeps only drilling intervals apart.
     pub schedule: Schedule,
     /// The safe timeline of its orders: what the plan file holds.
@@ -120,6 +126,9 @@ pub enum PlanError {
     /// The chosen orders cannot be timed so that the booms keep apart.
     #[error("{0}")]
     Unsafe(String),
+    /// No hole of the pattern can be drilled from this pose.
+    #[error("no hole of the pattern can be drilled from this pose ({} holes, all unreachable)", .0.len())]
+    NoneReachable(Vec<Unplanned>),
     /// An invariant of the planner failed: a bug, reported rather than panicking.
     #[error("planner: {0}")]
     Internal(String),
@@ -184,27 +193,13 @@ pub fn plan(req: &PlanRequest) -> Result<Planned, PlanError> {
     // joints if it gives them, else the laser alignment.
     let req = &PlanRequest {
         park: stow_joints(req.rig, req.settings, &req.park),
+        warnings: req.warnings.clone(),
         ..*req
     };
     let s = req.settings;
     let mut times = StageTimes::default();
-    let face = Face::through_lasers(req.site.laser_left, req.site.laser_right, req.left_ahead_mm);
+    let face = req.face;
     let holes = place(req.pattern, &face);
-
-    let t = Instant::now();
-    let z_target = target_z(&face, req.site, req.pattern.round_mm);
-    let input = depth_input(&holes, z_target, s);
-    let depth_problem = assemble(&input)?;
-    let depth = match compensate(&input)? {
-        DepthOutcome::Planned(p) => p,
-        DepthOutcome::Failed(f) => {
-            return Err(PlanError::DepthFailed(format!(
-                "{:?}: {}",
-                f.status, f.reason
-            )));
-        }
-    };
-    times.depth_s = t.elapsed().as_secs_f64();
 
     let t = Instant::now();
     let ik = IkOptions {
@@ -227,8 +222,42 @@ pub fn plan(req: &PlanRequest) -> Result<Planned, PlanError> {
     let (conflicts, pairs) = conflicts(&model, &posed);
     times.clearance_s = t.elapsed().as_secs_f64();
 
+    // Depth compensation over the holes some boom can drill: a hole that will never be
+    // drilled must not pull its neighbours' bottoms.
     let t = Instant::now();
-    let instance = instance(req, &holes, &depth, &targets, conflicts)?;
+    let drilled: Vec<usize> = (0..holes.len())
+        .filter(|&i| targets[i].iter().any(Result::is_ok))
+        .collect();
+    if drilled.is_empty() {
+        return Err(PlanError::NoneReachable(
+            holes
+                .iter()
+                .zip(&targets)
+                .map(|(h, t)| unplanned(h, t.iter().filter_map(|t| t.as_ref().err())))
+                .collect(),
+        ));
+    }
+    let z_target = target_z(&face, req.site, req.pattern.round_mm);
+    let drilled_holes: Vec<PlacedHole> = drilled.iter().map(|&i| holes[i].clone()).collect();
+    let input = depth_input(&drilled_holes, z_target, s);
+    let depth_problem = assemble(&input)?;
+    let depth = match compensate(&input)? {
+        DepthOutcome::Planned(p) => p,
+        DepthOutcome::Failed(f) => {
+            return Err(PlanError::DepthFailed(format!(
+                "{:?}: {}",
+                f.status, f.reason
+            )));
+        }
+    };
+    let mut length_mm = vec![None; holes.len()];
+    for (d, &i) in depth.holes.iter().zip(&drilled) {
+        length_mm[i] = Some(d.length_mm);
+    }
+    times.depth_s = t.elapsed().as_secs_f64();
+
+    let t = Instant::now();
+    let instance = instance(req, &holes, &length_mm, &targets, conflicts)?;
     let schedule = solve(&instance, &s.search)?;
     times.sequence_s = t.elapsed().as_secs_f64();
 
@@ -247,6 +276,12 @@ pub fn plan(req: &PlanRequest) -> Result<Planned, PlanError> {
         Ok(tl) => tl,
         Err(reason) => return Err(PlanError::Unsafe(reason)),
     };
+    if !timeline.parks_enforced {
+        return Err(PlanError::Unsafe(format!(
+            "no timing of the chosen orders keeps a boom standing at park clear of the other boom: {}",
+            timeline.park_warnings.join("; ")
+        )));
+    }
     times.timeline_s = t.elapsed().as_secs_f64();
     let t = Instant::now();
     let clashes = motion_clashes(
@@ -258,21 +293,39 @@ pub fn plan(req: &PlanRequest) -> Result<Planned, PlanError> {
         s.motion_step_mm,
     )?;
     times.motion_s = t.elapsed().as_secs_f64();
-    let mut warnings: Vec<String> = clashes.into_iter().map(|c| c.text).collect();
-    warnings.extend(timeline.park_warnings.iter().cloned());
+    let mut warnings = req.warnings.clone();
+    warnings.extend(
+        clashes
+            .into_iter()
+            .map(|c| Warning::new("move-near-rock", c.text)),
+    );
     for (k, side) in Side::BOTH.into_iter().enumerate() {
         let c = model.worst(&model.pose(side, &req.park[k])?, None);
         if !c.is_clear() {
-            warnings.push(format!("{side} boom stowed: {c}"));
+            warnings.push(Warning::new(
+                "park-near-rock",
+                format!("{side} boom at park: {c}"),
+            ));
         }
+    }
+    if timeline.counts.park > 0 {
+        warnings.push(Warning::new(
+            "parks-not-apart",
+            format!(
+                "{} activities of one boom come within the margin of the other boom standing at park; they are timed while that boom is out at work",
+                timeline.counts.park
+            ),
+        ));
     }
 
     let file = plan_file(
         &FileParts {
             req,
             face: &face,
+            z_target_mm: z_target,
+            flatness_mm: depth.flatness.max_abs_miss_mm,
             holes: &holes,
-            depth: &depth,
+            length_mm: &length_mm,
             targets: &targets,
             posed: &posed,
             pair_mm: &pairs.distance_mm,
@@ -287,16 +340,30 @@ pub fn plan(req: &PlanRequest) -> Result<Planned, PlanError> {
         schedule_instance: instance,
         timeline_problem: timeline.problem(),
         depth,
+        lengths_mm: holes
+            .iter()
+            .zip(&length_mm)
+            .map(|(h, l)| l.unwrap_or(h.design_length_mm))
+            .collect(),
         schedule,
         timeline,
         times,
     })
 }
 
+/// `hole` as unplanned, with the reasons of its failed targets.
+fn unplanned<'a>(hole: &PlacedHole, reasons: impl Iterator<Item = &'a String>) -> Unplanned {
+    Unplanned {
+        id: hole.id.clone(),
+        kind: hole.kind,
+        reason: reasons.cloned().collect::<Vec<_>>().join("; "),
+    }
+}
+
 fn instance(
     req: &PlanRequest,
     holes: &[PlacedHole],
-    depth: &DepthPlan,
+    length_mm: &[Option<f64>],
     targets: &[[Target; 2]],
     conflicts: Vec<Conflict>,
 ) -> Result<Instance, PlanError> {
@@ -304,10 +371,10 @@ fn instance(
     let n = holes.len();
     let mut hole_times = Vec::with_capacity(n);
     for (i, h) in holes.iter().enumerate() {
-        let drill = timing.drill_s(depth.holes[i].length_mm)?;
+        let drill = length_mm[i].map(|l| timing.drill_s(l)).transpose()?;
         let drill_s = [
-            targets[i][0].is_ok().then_some(drill),
-            targets[i][1].is_ok().then_some(drill),
+            drill.filter(|_| targets[i][0].is_ok()),
+            drill.filter(|_| targets[i][1].is_ok()),
         ];
         let reasons = targets[i]
             .iter()
@@ -354,8 +421,10 @@ fn instance(
 struct FileParts<'a> {
     req: &'a PlanRequest<'a>,
     face: &'a Face,
+    z_target_mm: f64,
+    flatness_mm: f64,
     holes: &'a [PlacedHole],
-    depth: &'a DepthPlan,
+    length_mm: &'a [Option<f64>],
     targets: &'a [[Target; 2]],
     posed: &'a Posed,
     pair_mm: &'a [Vec<f64>],
@@ -363,12 +432,14 @@ struct FileParts<'a> {
     timeline: &'a Timeline,
 }
 
-fn plan_file(parts: &FileParts, motion_warnings: Vec<String>) -> PlanFile {
+fn plan_file(parts: &FileParts, mut warnings: Vec<Warning>) -> PlanFile {
     let FileParts {
         req,
         face,
+        z_target_mm,
+        flatness_mm,
         holes,
-        depth,
+        length_mm,
         targets,
         posed,
         pair_mm,
@@ -392,10 +463,14 @@ fn plan_file(parts: &FileParts, motion_warnings: Vec<String>) -> PlanFile {
     let mut planned = Vec::with_capacity(stays.len());
     let mut min_clearance = f64::INFINITY;
     let mut drilled = [0.0f64; 2];
+    let mut drilled_mm = [0.0f64; 2];
     for &(k, i, h, arrive, end, depart) in &stays {
         let side = Side::BOTH[k];
-        let Ok(q) = targets[h][k] else { continue };
+        let (Ok(q), Some(length)) = (&targets[h][k], length_mm[h]) else {
+            continue;
+        };
         drilled[k] += end - arrive;
+        drilled_mm[k] += length;
         // Rock and carriage, and every configuration the other boom stands at meanwhile.
         let mut clearance = posed[h][k].as_ref().map_or(f64::INFINITY, |p| p.1);
         for &(_, _, o, oa, _, od) in stays.iter().filter(|s| s.0 != k) {
@@ -411,11 +486,11 @@ fn plan_file(parts: &FileParts, motion_warnings: Vec<String>) -> PlanFile {
             kind: hole.kind,
             boom: side,
             order: i,
-            joints: user(side, &q),
-            readings: req.rig.boom(side).readings_from_joints(&q),
+            joints: user(side, q),
+            readings: req.rig.boom(side).readings_from_joints(q),
             collar_mm: hole.collar_in_face_mm.into(),
             direction: hole.direction_in_face.into(),
-            length_mm: depth.holes[h].length_mm,
+            length_mm: length,
             start_s: arrive,
             end_s: end,
             depart_s: depart,
@@ -423,14 +498,35 @@ fn plan_file(parts: &FileParts, motion_warnings: Vec<String>) -> PlanFile {
         });
     }
     planned.sort_by(|a, b| a.start_s.total_cmp(&b.start_s).then(a.boom.cmp(&b.boom)));
-    let unreachable = schedule
+    let unreachable: Vec<Unplanned> = schedule
         .unreachable
         .iter()
         .map(|u| Unplanned {
             id: u.id.clone(),
+            kind: holes
+                .iter()
+                .find(|h| h.id == u.id)
+                .map_or(crate::pattern::HoleKind::Stoping, |h| h.kind),
             reason: u.reasons.join("; "),
         })
         .collect();
+    let blastable = !unreachable.iter().any(|u| u.kind.is_cut_family());
+    let others: Vec<&str> = unreachable
+        .iter()
+        .filter(|u| !u.kind.is_cut_family())
+        .map(|u| u.id.as_str())
+        .collect();
+    if !others.is_empty() {
+        warnings.push(Warning::new(
+            "holes-unreachable",
+            format!(
+                "{} of the pattern's {} holes cannot be drilled from this pose: {}",
+                others.len(),
+                holes.len(),
+                others.join(", ")
+            ),
+        ));
+    }
     let ms = tl.makespan_s;
     let lb = schedule.lower_bound.best_s;
     let park_s = |k: usize| {
@@ -442,31 +538,52 @@ fn plan_file(parts: &FileParts, motion_warnings: Vec<String>) -> PlanFile {
         }
     };
     let c = &timeline.counts;
+    let depth_settings = &req.settings.depth;
+    let back_at_park_s = park_s(0)[1].max(park_s(1)[1]);
     PlanFile {
         schema: PLAN_SCHEMA,
         rig_id: req.rig.id.clone(),
         pattern: req.pattern.name.clone(),
         method: req.method.to_string(),
+        blastable,
         carriage_in_face: pose_rows(&req.carriage_in_face),
         face: FaceRecord::from(face),
         profile: req.site.profile,
+        depth: DepthRecord {
+            round_mm: req.pattern.round_mm,
+            z_target_mm,
+            cut_overdrill_mm: depth_settings.cut_overdrill_mm,
+            length_bounds_mm: depth_settings.length_bounds_mm(),
+        },
+        design: req
+            .pattern
+            .holes
+            .iter()
+            .map(|h| DesignHole {
+                id: h.id.clone(),
+                kind: h.kind,
+                collar_mm: h.collar_in_face_mm.into(),
+                direction: h.direction_in_face.into_inner().into(),
+                length_mm: h.length_mm,
+                bit_mm: h.bit_mm,
+            })
+            .collect(),
         park_joints: [
             user(Side::Left, &req.park[0]),
             user(Side::Right, &req.park[1]),
         ],
         park_times_s: [park_s(0), park_s(1)],
         holes: planned,
+        warnings,
         summary: PlanSummary {
             makespan_s: ms,
+            round_s: back_at_park_s,
+            drilled_m: drilled_mm.map(|mm| mm / 1e3),
             lower_bound_s: lb,
             gap: if lb > 0.0 { (ms - lb) / lb } else { 0.0 },
             drilling_apart_s: timeline.drilling_apart_s,
             utilisation: drilled.map(|d| if ms > 0.0 { d / ms } else { 0.0 }),
-            conflicts_resolved: if timeline.parks_enforced {
-                c.total()
-            } else {
-                c.total() - c.park
-            },
+            conflicts_resolved: c.total(),
             conflicts: ConflictSummary {
                 stay_stay: c.stay_stay,
                 park: c.park,
@@ -479,10 +596,8 @@ fn plan_file(parts: &FileParts, motion_warnings: Vec<String>) -> PlanFile {
             } else {
                 0.0
             },
-            flatness_mm: depth.flatness.max_abs_miss_mm,
+            flatness_mm,
             unreachable,
-            motion_warnings,
-            parks_enforced: timeline.parks_enforced,
         },
     }
 }

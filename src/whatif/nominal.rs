@@ -14,7 +14,6 @@
 
 use super::scenario::{Scenario, TrackGeometry};
 use super::sensors::{AlignmentHabit, ideal_readings};
-use crate::face::Face;
 use crate::ik::solve;
 use crate::ik::{AimError, IkOptions};
 use crate::kinematics::Pose;
@@ -112,14 +111,15 @@ impl NominalPlan {
             site,
             pattern,
             carriage_in_face: pose,
-            left_ahead_mm: scenario.left_ahead_mm,
+            face: scenario.face(site),
             method: "nominal",
             park,
             settings: s,
+            warnings: Vec::new(),
         };
         let planned = plan(&req)?;
         // The pipeline's own targets, re-solved (see the module docs).
-        let face = Face::through_lasers(site.laser_left, site.laser_right, scenario.left_ahead_mm);
+        let face = scenario.face(site);
         let holes = place(pattern, &face);
         let ik = IkOptions {
             margin_rad: s.ik_margin_deg.to_radians(),
@@ -190,7 +190,7 @@ impl NominalPlan {
             scenario: *scenario,
             carriage_in_face: pose,
             park,
-            lengths_mm: planned.depth.holes.iter().map(|h| h.length_mm).collect(),
+            lengths_mm: planned.lengths_mm.clone(),
             joints: targets
                 .iter()
                 .map(|p| [p[0].as_ref().ok().copied(), p[1].as_ref().ok().copied()])

@@ -87,7 +87,8 @@ pub struct Assigned {
 pub struct ScenarioPlan {
     /// The holes placed on the estimated face.
     pub holes: Vec<PlacedHole>,
-    /// Compensated length per hole, mm.
+    /// Compensated length per hole, mm (over the drilled holes; the design length for a
+    /// hole no boom can drill).
     pub lengths_mm: Vec<f64>,
     /// Per hole, its boom and joints, `None` if no boom can drill it from the estimate.
     pub assigned: Vec<Option<Assigned>>,
@@ -155,7 +156,6 @@ pub fn replan_with(
     let nominal = &ctx.nominal;
     let holes = place(ctx.pattern, estimated_face);
     let z_target = target_z(estimated_face, ctx.site, ctx.pattern.round_mm);
-    let lengths_mm = compensated_lengths(&holes, z_target, s)?;
     let model = ClearanceModel::new(
         ctx.rig,
         &s.clearance,
@@ -168,6 +168,21 @@ pub fn replan_with(
         .iter()
         .map(|h| hole_target(ctx, nominal, &model, estimated_pose, h, &alternatives))
         .collect::<Result<Vec<_>, _>>()?;
+    // Compensated over the holes that will be drilled, as `jumbo plan` does; a hole no boom
+    // can drill keeps its design length, which nothing uses.
+    let drilled: Vec<PlacedHole> = holes
+        .iter()
+        .zip(&assigned)
+        .filter(|(_, a)| a.is_some())
+        .map(|(h, _)| h.clone())
+        .collect();
+    let mut lengths_mm: Vec<f64> = holes.iter().map(|h| h.design_length_mm).collect();
+    if !drilled.is_empty() {
+        let compensated = compensated_lengths(&drilled, z_target, s)?;
+        for (h, l) in drilled.iter().zip(compensated) {
+            lengths_mm[h.index] = l;
+        }
+    }
     let holes_apart = scenario_conflicts(&model, nominal, &assigned);
     let pair_queries = holes_apart.queries;
     let parked = [

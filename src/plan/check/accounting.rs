@@ -1,0 +1,133 @@
+//! Accounting: the planned and the lost holes together are exactly the pattern's holes as
+//! the plan records them, each id once, kinds and directions unchanged, each collar where
+//! the design line meets the recorded face; and the verdict (`blastable`) is the one those
+//! holes give.
+
+use std::collections::{HashMap, HashSet};
+
+use nalgebra::Vector3;
+
+use super::report::{CheckTolerances, Failures};
+use crate::face::Face;
+use crate::plan::file::{DesignHole, PlanFile};
+
+/// Reports every hole that is missing, doubled, renamed or altered, and a false verdict;
+/// records the verdict itself when the round is not blastable.
+pub(crate) fn check_accounting(plan: &PlanFile, tol: &CheckTolerances, out: &mut Failures) {
+    let mut design: HashMap<&str, &DesignHole> = HashMap::new();
+    for d in &plan.design {
+        if design.insert(d.id.as_str(), d).is_some() {
+            out.hole(&d.id, "appears twice in the design".into());
+        }
+    }
+    let face = Face::from(&plan.face);
+    let mut planned = HashSet::new();
+    for h in &plan.holes {
+        if !planned.insert(h.id.as_str()) {
+            out.hole(&h.id, "is planned twice".into());
+        }
+        let Some(d) = design.get(h.id.as_str()) else {
+            out.hole(&h.id, "is planned but is not a hole of the design".into());
+            continue;
+        };
+        if h.kind != d.kind {
+            out.hole(
+                &h.id,
+                format!(
+                    "is planned as {} but designed as {}",
+                    h.kind.name(),
+                    d.kind.name()
+                ),
+            );
+        }
+        let (dir, want) = (Vector3::from(h.direction), Vector3::from(d.direction));
+        let angle = dir.angle(&want).to_degrees();
+        if !(angle <= tol.angle_deg) {
+            out.hole(
+                &h.id,
+                format!(
+                    "direction is {angle:.4} deg off the design's (tolerance {} deg)",
+                    tol.angle_deg
+                ),
+            );
+        }
+        let start = Vector3::new(d.collar_mm[0], d.collar_mm[1], 0.0);
+        match face.intersect(start, want) {
+            Some(collar) => {
+                let miss = (collar - Vector3::from(h.collar_mm)).norm();
+                if !(miss <= tol.position_mm) {
+                    out.hole(
+                        &h.id,
+                        format!(
+                            "collar is {miss:.2} mm from where the design line meets the face (tolerance {} mm)",
+                            tol.position_mm
+                        ),
+                    );
+                }
+            }
+            None => out.hole(&h.id, "the design line never meets the face".into()),
+        }
+    }
+    let mut lost = HashSet::new();
+    for u in &plan.summary.unreachable {
+        if !lost.insert(u.id.as_str()) {
+            out.hole(&u.id, "is listed as unreachable twice".into());
+        }
+        if planned.contains(u.id.as_str()) {
+            out.hole(&u.id, "is both planned and listed as unreachable".into());
+        }
+        match design.get(u.id.as_str()) {
+            None => out.hole(
+                &u.id,
+                "is listed as unreachable but is not a hole of the design".into(),
+            ),
+            Some(d) if d.kind != u.kind => out.hole(
+                &u.id,
+                format!(
+                    "is listed as an unreachable {} but designed as {}",
+                    u.kind.name(),
+                    d.kind.name()
+                ),
+            ),
+            Some(_) => {}
+        }
+    }
+    let missing: Vec<&str> = plan
+        .design
+        .iter()
+        .map(|d| d.id.as_str())
+        .filter(|id| !planned.contains(id) && !lost.contains(id))
+        .collect();
+    if !missing.is_empty() {
+        out.plan(format!(
+            "{} holes of the design are neither planned nor listed as unreachable: {}",
+            missing.len(),
+            missing.join(", ")
+        ));
+    }
+    let cut_lost: Vec<&str> = plan
+        .design
+        .iter()
+        .filter(|d| d.kind.is_cut_family() && !planned.contains(d.id.as_str()))
+        .map(|d| d.id.as_str())
+        .collect();
+    let blastable = cut_lost.is_empty();
+    if plan.blastable != blastable {
+        out.plan(format!(
+            "blastable is {} but the holes say {blastable} (cut/relief holes not planned: {})",
+            plan.blastable,
+            if cut_lost.is_empty() {
+                "none".to_string()
+            } else {
+                cut_lost.join(", ")
+            }
+        ));
+    }
+    if !blastable {
+        out.verdict(format!(
+            "the round is not blastable: {} cut/relief holes are not planned ({})",
+            cut_lost.len(),
+            cut_lost.join(", ")
+        ));
+    }
+}

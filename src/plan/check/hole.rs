@@ -1,0 +1,103 @@
+//! Each planned hole on its own: forward kinematics of its joints against its collar and
+//! direction, its readings against its joints, its drilling time against its length, and
+//! the clearance of its configuration to rock and carriage.
+
+use nalgebra::{Point3, Translation3, Vector3};
+
+use super::report::{CheckTolerances, Failures};
+use crate::kinematics::Pose;
+use crate::plan::clearance::{ClearanceModel, PosedBoom};
+use crate::plan::file::PlannedHole;
+use crate::plan::settings::PlanningSettings;
+use crate::rig::{JointVector, Rig, Side};
+
+/// `user` joints (θ deg, d mm) in the kinematics' units.
+pub(crate) fn internal(rig: &Rig, side: Side, user: &[f64; 6]) -> JointVector {
+    let boom = rig.boom(side);
+    std::array::from_fn(|i| boom.joints[i].from_user(user[i]))
+}
+
+/// Checks `h`, and returns its posed configuration with its rock/carriage distance, mm.
+pub(crate) fn check_hole(
+    h: &PlannedHole,
+    rig: &Rig,
+    pose: &Pose,
+    model: &ClearanceModel,
+    tol: &CheckTolerances,
+    out: &mut Failures,
+) -> Option<(PosedBoom, f64)> {
+    let id = h.id.as_str();
+    let boom = rig.boom(h.boom);
+    let q = internal(rig, h.boom, &h.joints);
+    let readings = boom.readings_from_joints(&q);
+    if let Some(i) = (0..6).find(|&i| !((readings[i] - h.readings[i]).abs() <= 1e-6)) {
+        out.hole(
+            id,
+            format!(
+                "reading r{} = {} does not match joint {} (expects {:.6})",
+                i + 1,
+                h.readings[i],
+                boom.joints[i].name,
+                readings[i]
+            ),
+        );
+    }
+    let feed = pose * Translation3::from(boom.base_in_carriage) * boom.feed_in_base(&q);
+    let bit = (feed * Point3::origin()).coords;
+    let miss = (bit - Vector3::from(h.collar_mm)).norm();
+    if !(miss <= tol.position_mm) {
+        out.hole(
+            id,
+            format!(
+                "forward kinematics puts the bit {miss:.2} mm from the collar (tolerance {} mm)",
+                tol.position_mm
+            ),
+        );
+    }
+    let axis = feed.rotation * Vector3::z();
+    let angle = axis.angle(&Vector3::from(h.direction)).to_degrees();
+    if !(angle <= tol.angle_deg) {
+        out.hole(
+            id,
+            format!(
+                "drill axis is {angle:.4} deg off the hole direction (tolerance {} deg)",
+                tol.angle_deg
+            ),
+        );
+    }
+    check_drill_time(h, &rig.planning, tol, out);
+    match model.pose(h.boom, &q) {
+        Ok(p) => {
+            let c = model.worst(&p, None);
+            if !c.is_clear() {
+                out.hole(id, format!("clearance {c}"));
+            }
+            let d = c.distance_mm;
+            Some((p, d))
+        }
+        Err(e) => {
+            out.hole(id, format!("cannot pose: {e}"));
+            None
+        }
+    }
+}
+
+fn check_drill_time(
+    h: &PlannedHole,
+    s: &PlanningSettings,
+    tol: &CheckTolerances,
+    out: &mut Failures,
+) {
+    match s.timing.drill_s(h.length_mm) {
+        Ok(d) if !((h.end_s - h.start_s - d).abs() <= tol.time_at(d)) => out.hole(
+            &h.id,
+            format!(
+                "drilling takes {:.3} s in the plan but {d:.3} s for {:.1} mm",
+                h.end_s - h.start_s,
+                h.length_mm
+            ),
+        ),
+        Ok(_) => {}
+        Err(e) => out.hole(&h.id, e.to_string()),
+    }
+}

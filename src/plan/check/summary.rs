@@ -1,0 +1,155 @@
+//! The summary recomputed: makespan, round time, metres, utilisation, the bound and the gap,
+//! the conflict counts, each hole's clearance and the least of them. No figure the planner
+//! wrote is taken on trust.
+
+use super::report::{CheckTolerances, Failures};
+use super::sequence::Standing;
+use crate::plan::clearance::{ClearanceModel, PosedBoom};
+use crate::plan::file::PlanFile;
+use crate::rig::Side;
+
+/// Reports every summary figure (and each hole's `clearance_mm`) that the holes do not give.
+pub(crate) fn check_summary(
+    plan: &PlanFile,
+    model: &ClearanceModel,
+    posed: &[Option<(PosedBoom, f64)>],
+    stands: &[Standing],
+    tol: &CheckTolerances,
+    out: &mut Failures,
+) {
+    let s = &plan.summary;
+    let mut near = |field: &str, recorded: f64, computed: f64, within: f64| {
+        if !((recorded - computed).abs() <= within) {
+            out.plan(format!(
+                "summary.{field} = {recorded} but the plan's holes give {computed}"
+            ));
+        }
+    };
+    let makespan = plan.holes.iter().map(|h| h.end_s).fold(0.0, f64::max);
+    near("makespan_s", s.makespan_s, makespan, tol.time_at(makespan));
+    let round = plan.park_times_s[0][1].max(plan.park_times_s[1][1]);
+    near("round_s", s.round_s, round, tol.time_at(round));
+    for (k, side) in Side::BOTH.into_iter().enumerate() {
+        let mine = || plan.holes.iter().filter(move |h| h.boom == side);
+        let metres: f64 = mine().map(|h| h.length_mm / 1000.0).sum();
+        near(&format!("drilled_m[{k}]"), s.drilled_m[k], metres, 1e-6);
+        let drilling: f64 = mine().map(|h| h.end_s - h.start_s).sum();
+        let utilisation = if makespan > 0.0 {
+            drilling / makespan
+        } else {
+            0.0
+        };
+        near(
+            &format!("utilisation[{k}]"),
+            s.utilisation[k],
+            utilisation,
+            1e-6,
+        );
+    }
+    let slack = tol.time_at(s.makespan_s);
+    if !(s.lower_bound_s > 0.0 && s.lower_bound_s <= s.makespan_s + slack) {
+        out.plan(format!(
+            "summary.lower_bound_s = {} is not in (0, makespan {}] s",
+            s.lower_bound_s, s.makespan_s
+        ));
+    } else {
+        let gap = (s.makespan_s - s.lower_bound_s) / s.lower_bound_s;
+        near("gap", s.gap, gap, 1e-6);
+    }
+    if !(s.lower_bound_s <= s.drilling_apart_s + slack) {
+        out.plan(format!(
+            "summary.drilling_apart_s = {} is below the lower bound {} s",
+            s.drilling_apart_s, s.lower_bound_s
+        ));
+    }
+    let c = &s.conflicts;
+    let total = c.stay_stay + c.park + c.transit_stay + c.transit_transit;
+    if s.conflicts_resolved != total || c.binding > total {
+        out.plan(format!(
+            "summary.conflicts_resolved = {} but its kinds add up to {total} (binding {})",
+            s.conflicts_resolved, c.binding
+        ));
+    }
+    let (stay_stay, park) = conflict_counts(model, stands);
+    if c.stay_stay != stay_stay {
+        out.plan(format!(
+            "summary.conflicts.stay_stay = {} but {stay_stay} pairs of planned holes of the two booms are within the margin",
+            c.stay_stay
+        ));
+    }
+    if c.park < park {
+        out.plan(format!(
+            "summary.conflicts.park = {} but at least {park} configurations come within the margin of the other boom's park",
+            c.park
+        ));
+    }
+    let mut least = f64::INFINITY;
+    for (i, h) in plan.holes.iter().enumerate() {
+        let Some((_, rock_mm)) = &posed[i] else {
+            continue;
+        };
+        let mut clearance = *rock_mm;
+        let k = usize::from(h.boom == Side::Right);
+        let Some(me) = stands
+            .iter()
+            .find(|st| st.hole.is_some_and(|x| std::ptr::eq(x, h)))
+        else {
+            continue;
+        };
+        for o in stands.iter().filter(|o| o.boom != k && o.hole.is_some()) {
+            if let (true, Some(a), Some(b)) = (
+                o.from_s < h.depart_s && o.to_s > h.start_s,
+                me.posed,
+                o.posed,
+            ) {
+                clearance = clearance.min(model.boom_to_boom(a, b).distance_mm);
+            }
+        }
+        least = least.min(clearance);
+        if !((h.clearance_mm - clearance).abs() <= tol.position_mm) {
+            out.hole(
+                &h.id,
+                format!(
+                    "clearance_mm = {} but its configuration clears rock, carriage and the other boom by {clearance:.2} mm",
+                    h.clearance_mm
+                ),
+            );
+        }
+    }
+    if least.is_finite() && !((s.min_clearance_mm - least).abs() <= tol.position_mm) {
+        out.plan(format!(
+            "summary.min_clearance_mm = {} but the holes' least clearance is {least:.2} mm",
+            s.min_clearance_mm
+        ));
+    }
+}
+
+/// Pairs of planned holes of the two booms within the margin, and configurations (holes and
+/// the other park) within the margin of a park.
+fn conflict_counts(model: &ClearanceModel, stands: &[Standing]) -> (usize, usize) {
+    let (mut stay_stay, mut park) = (0, 0);
+    let parks: Vec<&Standing> = stands.iter().filter(|s| s.hole.is_none()).collect();
+    for a in stands.iter().filter(|s| s.boom == 0 && s.hole.is_some()) {
+        for b in stands.iter().filter(|s| s.boom == 1 && s.hole.is_some()) {
+            if let (Some(pa), Some(pb)) = (a.posed, b.posed)
+                && !model.boom_to_boom(pa, pb).is_clear()
+            {
+                stay_stay += 1;
+            }
+        }
+    }
+    // One of each boom's park standings stands for its configuration.
+    for k in 0..2 {
+        let Some(p) = parks.iter().find(|s| s.boom == k).and_then(|s| s.posed) else {
+            continue;
+        };
+        for o in stands.iter().filter(|s| s.boom != k && s.hole.is_some()) {
+            if let Some(q) = o.posed
+                && !model.boom_to_boom(p, q).is_clear()
+            {
+                park += 1;
+            }
+        }
+    }
+    (stay_stay, park)
+}

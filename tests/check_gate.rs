@@ -1,0 +1,441 @@
+//! `jumbo check` as the gate to the rig, through the real binary: every corruption of a
+//! plan that a rig would act on is refused with exit 1, naming the hole and the field;
+//! harmless edits pass; a consistent plan of a round that is not blastable exits 3 unless
+//! `--allow-incomplete`.
+
+use std::sync::OnceLock;
+
+use assert_cmd::Command;
+use jumbo::pattern::HoleKind;
+use jumbo::plan::file::{PlanFile, Unplanned};
+
+fn jumbo(args: &[&str]) -> std::process::Output {
+    Command::cargo_bin("jumbo")
+        .unwrap()
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// The default plan, planned once for all tests: (its text, its parsed form).
+fn default_plan() -> &'static (String, PlanFile) {
+    static PLAN: OnceLock<(String, PlanFile)> = OnceLock::new();
+    PLAN.get_or_init(|| {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("plan.ron");
+        let out = jumbo(&["plan", "-o", path.to_str().unwrap()]);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let text = std::fs::read_to_string(&path).unwrap();
+        let plan = jumbo::ron_text::parse(&text, "plan.ron").unwrap();
+        (text, plan)
+    })
+}
+
+/// `jumbo check` on `text` (extra `args` after the path): (exit code, stdout, stderr).
+fn check_text(text: &str, args: &[&str]) -> (i32, String, String) {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("p.ron");
+    std::fs::write(&path, text).unwrap();
+    let mut all = vec!["check", path.to_str().unwrap()];
+    all.extend_from_slice(args);
+    let out = jumbo(&all);
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into(),
+        String::from_utf8_lossy(&out.stderr).into(),
+    )
+}
+
+/// Asserts that `plan` is refused with exit 1 and a message holding every one of `want`.
+fn refused(plan: &PlanFile, want: &[&str]) -> String {
+    let (code, _, err) = check_text(&jumbo::plan::file::to_ron(plan).unwrap(), &[]);
+    assert_eq!(code, 1, "check should refuse the plan:\n{err}");
+    for w in want {
+        assert!(err.contains(w), "wanted '{w}' in:\n{err}");
+    }
+    err
+}
+
+fn mutated(f: impl FnOnce(&mut PlanFile)) -> PlanFile {
+    let mut p = default_plan().1.clone();
+    f(&mut p);
+    p
+}
+
+#[test]
+fn the_default_plan_passes() {
+    let (code, out, err) = check_text(&default_plan().0, &[]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("plan OK"), "{out}");
+}
+
+#[test]
+fn harmless_edits_pass() {
+    let text = &default_plan().0;
+    // Whitespace: every line re-indented, blank lines between.
+    let spaced: String = text
+        .lines()
+        .map(|l| format!("\t  {}\n\n", l.trim_start()))
+        .collect();
+    // Comments after every opening bracket.
+    let commented = text
+        .replace("(\n", "( // a note\n")
+        .replace("[\n", "[ /* x */\n");
+    // Field order: the summary moved before the holes, the warnings to the front.
+    let plan = &default_plan().1;
+    let summary = ron::ser::to_string(&plan.summary).unwrap();
+    let warnings = ron::ser::to_string(&plan.warnings).unwrap();
+    let reordered = text.replacen(
+        "schema:",
+        &format!("summary: {summary},\n    warnings: {warnings},\n    schema:"),
+        1,
+    );
+    let summary_at = reordered.rfind("\n    summary:").unwrap();
+    let warnings_at = reordered.rfind("\n    warnings:").unwrap();
+    let reordered = format!("{}\n)\n", &reordered[..warnings_at.min(summary_at)]);
+    for (name, t) in [
+        ("whitespace", spaced),
+        ("comments", commented),
+        ("field order", reordered),
+    ] {
+        let (code, _, err) = check_text(&t, &[]);
+        assert_eq!(code, 0, "{name}: {err}");
+    }
+}
+
+#[test]
+fn non_finite_numbers_are_refused_by_field_and_hole() {
+    let id = default_plan().1.holes[2].id.clone();
+    let hole = format!("hole {id}");
+    for (field, f) in [
+        (
+            "holes[2].collar_mm[0]",
+            Box::new(|p: &mut PlanFile| p.holes[2].collar_mm[0] = f64::NAN)
+                as Box<dyn Fn(&mut PlanFile)>,
+        ),
+        (
+            "holes[2].readings[3]",
+            Box::new(|p: &mut PlanFile| p.holes[2].readings[3] = f64::NAN),
+        ),
+        (
+            "holes[2].start_s",
+            Box::new(|p: &mut PlanFile| p.holes[2].start_s = f64::NAN),
+        ),
+        (
+            "holes[2].end_s",
+            Box::new(|p: &mut PlanFile| p.holes[2].end_s = f64::INFINITY),
+        ),
+        (
+            "holes[2].depart_s",
+            Box::new(|p: &mut PlanFile| p.holes[2].depart_s = f64::NAN),
+        ),
+        (
+            "holes[2].length_mm",
+            Box::new(|p: &mut PlanFile| p.holes[2].length_mm = f64::NAN),
+        ),
+        (
+            "holes[2].joints[4]",
+            Box::new(|p: &mut PlanFile| p.holes[2].joints[4] = f64::NEG_INFINITY),
+        ),
+        (
+            "holes[2].clearance_mm",
+            Box::new(|p: &mut PlanFile| p.holes[2].clearance_mm = f64::NAN),
+        ),
+    ] {
+        let err = refused(&mutated(|p| f(p)), &[field, "not a finite number"]);
+        assert!(err.contains(&hole), "{field}: {err}");
+    }
+    for (field, f) in [
+        (
+            "park_joints[1][2]",
+            Box::new(|p: &mut PlanFile| p.park_joints[1][2] = f64::NAN)
+                as Box<dyn Fn(&mut PlanFile)>,
+        ),
+        (
+            "summary.makespan_s",
+            Box::new(|p: &mut PlanFile| p.summary.makespan_s = f64::NAN),
+        ),
+        (
+            "summary.min_clearance_mm",
+            Box::new(|p: &mut PlanFile| p.summary.min_clearance_mm = f64::INFINITY),
+        ),
+        (
+            "face.dz_dx",
+            Box::new(|p: &mut PlanFile| p.face.dz_dx = f64::NAN),
+        ),
+        (
+            "carriage_in_face[1][3]",
+            Box::new(|p: &mut PlanFile| p.carriage_in_face[1][3] = f64::NAN),
+        ),
+        (
+            "park_times_s[0][1]",
+            Box::new(|p: &mut PlanFile| p.park_times_s[0][1] = f64::NAN),
+        ),
+        (
+            "depth.z_target_mm",
+            Box::new(|p: &mut PlanFile| p.depth.z_target_mm = f64::NAN),
+        ),
+    ] {
+        refused(&mutated(|p| f(p)), &[field, "not a finite number"]);
+    }
+}
+
+#[test]
+fn nan_written_by_hand_in_the_text_is_refused() {
+    let text = &default_plan().0;
+    let at = text.find("start_s: ").unwrap() + "start_s: ".len();
+    let end = at + text[at..].find(',').unwrap();
+    let bad = format!("{}NaN{}", &text[..at], &text[end..]);
+    let (code, _, err) = check_text(&bad, &[]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("start_s is not a finite number"), "{err}");
+}
+
+#[test]
+fn lengths_are_held_to_the_compensation_and_the_rod_limit() {
+    let id = default_plan().1.holes[4].id.clone();
+    refused(
+        &mutated(|p| p.holes[4].length_mm += 300.0),
+        &[&format!("hole {id}"), "but the depth compensation gives"],
+    );
+    // Just past the rod limit, and exactly at a length that is drillable but not planned.
+    let max = jumbo::rig::paper_rig().planning.depth.max_length_mm;
+    refused(
+        &mutated(|p| p.holes[4].length_mm = max + 0.001),
+        &[&format!("hole {id}"), "outside the rig's drillable range"],
+    );
+    refused(
+        &mutated(|p| p.holes[4].length_mm += 0.6),
+        &["but the depth compensation gives"],
+    );
+}
+
+#[test]
+fn a_hole_drilled_twice_deleted_renamed_or_also_lost_is_refused() {
+    let plan = &default_plan().1;
+    let id = plan.holes[1].id.clone();
+    refused(
+        &mutated(|p| {
+            let mut twin = p.holes[1].clone();
+            twin.order = 99;
+            p.holes.push(twin);
+        }),
+        &[&format!("hole {id}: is planned twice")],
+    );
+    refused(
+        &mutated(|p| {
+            p.holes.remove(1);
+        }),
+        &["neither planned nor listed as unreachable", &id],
+    );
+    refused(
+        &mutated(|p| p.holes[1].id = "X99".into()),
+        &["hole X99: is planned but is not a hole of the design", &id],
+    );
+    refused(
+        &mutated(|p| {
+            p.summary.unreachable.push(Unplanned {
+                id: p.holes[1].id.clone(),
+                kind: p.holes[1].kind,
+                reason: "test".into(),
+            })
+        }),
+        &[&format!(
+            "hole {id}: is both planned and listed as unreachable"
+        )],
+    );
+    refused(
+        &mutated(|p| p.holes[1].kind = HoleKind::Lifter),
+        &[&format!("hole {id}: is planned as lifter")],
+    );
+    refused(
+        &mutated(|p| {
+            let d = p.design[0].clone();
+            p.design.push(d);
+        }),
+        &["appears twice in the design"],
+    );
+}
+
+#[test]
+fn joints_and_directions_out_of_range_are_refused_before_any_sampling() {
+    let rig = jumbo::rig::paper_rig();
+    let j = &rig.boom(jumbo::rig::Side::Left).joints[1];
+    let hi = j.to_user(j.min).max(j.to_user(j.max));
+    refused(
+        &mutated(|p| p.park_joints[0][1] = hi + 0.01),
+        &["park_joints[0][1]", "is outside its range"],
+    );
+    let id = default_plan().1.holes[0].id.clone();
+    // A joint of 1e7° must be refused by the range pass, not sampled for minutes.
+    let err = refused(
+        &mutated(|p| p.holes[0].joints[0] = 1e7),
+        &[
+            &format!("hole {id}"),
+            "holes[0].joints[0]",
+            "is outside its range",
+        ],
+    );
+    assert!(
+        !err.contains("too close"),
+        "sampled after the range failed:\n{err}"
+    );
+    refused(
+        &mutated(|p| p.holes[0].direction[2] *= 1.001),
+        &[
+            &format!("hole {id}"),
+            "holes[0].direction",
+            "not a unit vector",
+        ],
+    );
+    refused(
+        &mutated(|p| p.design[3].direction[0] += 1e-6),
+        &["design[3].direction", "not a unit vector"],
+    );
+}
+
+#[test]
+fn false_summary_figures_are_refused() {
+    let s = &default_plan().1.summary;
+    for (field, f) in [
+        (
+            "summary.lower_bound_s",
+            Box::new(|p: &mut PlanFile| p.summary.lower_bound_s = p.summary.makespan_s + 10.0)
+                as Box<dyn Fn(&mut PlanFile)>,
+        ),
+        (
+            "summary.utilisation[1]",
+            Box::new(|p: &mut PlanFile| p.summary.utilisation[1] += 0.01),
+        ),
+        (
+            "summary.conflicts_resolved",
+            Box::new(|p: &mut PlanFile| p.summary.conflicts_resolved += 1),
+        ),
+        (
+            "summary.conflicts.stay_stay",
+            Box::new(|p: &mut PlanFile| {
+                p.summary.conflicts.stay_stay += 1;
+                p.summary.conflicts.transit_stay -= 1;
+            }),
+        ),
+        (
+            "summary.min_clearance_mm",
+            Box::new(|p: &mut PlanFile| p.summary.min_clearance_mm -= 10.0),
+        ),
+        (
+            "summary.makespan_s",
+            Box::new(|p: &mut PlanFile| p.summary.makespan_s -= 1.0),
+        ),
+        (
+            "summary.round_s",
+            Box::new(|p: &mut PlanFile| p.summary.round_s -= 1.0),
+        ),
+        (
+            "summary.gap",
+            Box::new(|p: &mut PlanFile| p.summary.gap *= 0.5),
+        ),
+        (
+            "summary.drilled_m[0]",
+            Box::new(|p: &mut PlanFile| p.summary.drilled_m[0] += 0.1),
+        ),
+        (
+            "summary.flatness_mm",
+            Box::new(|p: &mut PlanFile| p.summary.flatness_mm += 5.0),
+        ),
+        (
+            "clearance_mm",
+            Box::new(|p: &mut PlanFile| p.holes[7].clearance_mm += 5.0),
+        ),
+    ] {
+        refused(&mutated(|p| f(p)), &[field]);
+    }
+    assert!(s.conflicts.transit_stay > 0);
+}
+
+#[test]
+fn a_depth_record_that_is_not_the_rigs_is_refused() {
+    refused(
+        &mutated(|p| p.depth.cut_overdrill_mm += 50.0),
+        &["depth.cut_overdrill_mm"],
+    );
+    refused(
+        &mutated(|p| p.depth.z_target_mm += 1.0),
+        &["depth.z_target_mm"],
+    );
+    refused(
+        &mutated(|p| p.depth.length_bounds_mm[1] = 9000.0),
+        &["depth.length_bounds_mm"],
+    );
+}
+
+#[test]
+fn a_plan_of_another_schema_is_bad_input() {
+    let text = default_plan().0.replacen("schema: 3", "schema: 2", 1);
+    let (code, _, err) = check_text(&text, &[]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("plan schema 2 is not the supported 3"),
+        "{err}"
+    );
+}
+
+/// The V cut from the paper's pose loses its cut holes: `plan` exits 3 and writes nothing;
+/// with `--allow-incomplete` it writes a plan marked not blastable that `check` answers
+/// with 3, and accepts with the same flag.
+#[test]
+fn a_round_that_cannot_be_blasted_exits_3_and_is_written_only_when_allowed() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("v.ron");
+    let p = path.to_str().unwrap();
+    let out = jumbo(&["plan", "--pattern", "patterns/paper-roadway-v.ron", "-o", p]);
+    assert_eq!(out.status.code(), Some(3));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("cannot be blasted") && err.contains("C1"),
+        "{err}"
+    );
+    assert!(!path.exists(), "a plan was written");
+    let out = jumbo(&[
+        "plan",
+        "--pattern",
+        "patterns/paper-roadway-v.ron",
+        "-o",
+        p,
+        "--allow-incomplete",
+        "--json",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["blastable"], false);
+    assert!(v["lost"].as_array().unwrap().iter().any(|x| x == "C1"));
+    let text = std::fs::read_to_string(&path).unwrap();
+    let plan: PlanFile = jumbo::ron_text::parse(&text, p).unwrap();
+    assert!(!plan.blastable);
+    let (code, _, err) = check_text(&text, &[]);
+    assert_eq!(code, 3, "{err}");
+    assert!(err.contains("not blastable"), "{err}");
+    let (code, out, err) = check_text(&text, &["--allow-incomplete"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("NOT BLASTABLE"), "{out}");
+    // Claiming it blastable is a lie, not a verdict.
+    let mut lie = plan.clone();
+    lie.blastable = true;
+    let (code, _, err) = check_text(
+        &jumbo::plan::file::to_ron(&lie).unwrap(),
+        &["--allow-incomplete"],
+    );
+    assert_eq!(code, 1, "{err}");
+    assert!(
+        err.contains("blastable is true but the holes say false"),
+        "{err}"
+    );
+}
