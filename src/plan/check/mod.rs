@@ -2,17 +2,17 @@
 //! between the planner and the rig.
 //!
 //! It recomputes everything from the file and the rig alone, in passes:
-//! 1. the schema and the rig, then every number finite ([`finite`]) and inside its range
-//!    ([`ranges`]). When these fail, `check` stops: nothing later scales with a corrupt
+//! 1. the schema and the rig, then every number finite (`finite.rs`) and inside its range
+//!    (`ranges.rs`). When these fail, `check` stops: nothing later scales with a corrupt
 //!    value.
 //! 2. the accounting of the holes against the recorded design, and the verdict
-//!    ([`accounting`]);
-//! 3. each hole: forward kinematics, readings, drilling time, clearance ([`hole`]);
-//! 4. the depth compensation, re-solved ([`depth`]);
+//!    (`accounting.rs`);
+//! 3. each hole: forward kinematics, readings, drilling time, clearance (`hole.rs`);
+//! 4. the depth compensation, re-solved (`depth.rs`);
 //! 5. each boom's sequence, every two configurations standing at the same time (parks
 //!    included), and both booms' whole rounds replayed with their moves
-//!    ([`sequence`], [`super::check_timeline`]);
-//! 6. every summary figure ([`summary`]).
+//!    (`sequence.rs`, [`super::check_timeline`]);
+//! 6. every summary figure (`summary.rs`).
 //!
 //! A plan that is consistent but records a round that is not blastable gets one failure of
 //! kind [`FailureKind::NotBlastable`], the verdict; every other failure is
