@@ -37,6 +37,7 @@ pub fn run(a: &WhatifArgs) -> Result<(), CliError> {
         )?,
     };
     let pattern = pattern_file.valid()?;
+    jumbo::pattern::check_site_profile(pattern, &loaded.site).map_err(CliError::input)?;
     let spec = SweepSpec {
         muck_mm: a.muck.clone(),
         muck_left_minus_right_mm: a.muck_diff.clone(),

@@ -4,6 +4,8 @@
 //! rise equals half the width, as in the paper's roadway). The profile answers "is this face
 //! point inside?" and gives an outline polygon for drawings and clearance models.
 
+use std::fmt;
+
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
@@ -171,6 +173,31 @@ impl Profile {
     }
 }
 
+/// The profile in the user's words: "arch 4800 × 3600 mm with 1200 mm walls" or
+/// "rectangle 4800 × 3600 mm" (mm to 0.1, trailing zeros dropped).
+impl fmt::Display for Profile {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let mm = |v: f64| (v * 10.0).round() / 10.0;
+        match *self {
+            Profile::Rect {
+                width_mm,
+                height_mm,
+            } => write!(f, "rectangle {} × {} mm", mm(width_mm), mm(height_mm)),
+            Profile::Arch {
+                width_mm,
+                height_mm,
+                wall_mm,
+            } => write!(
+                f,
+                "arch {} × {} mm with {} mm walls",
+                mm(width_mm),
+                mm(height_mm),
+                mm(wall_mm)
+            ),
+        }
+    }
+}
+
 /// Radius and centre height (above the spring line) of a circular arch of chord `width`
 /// and rise `rise`.
 fn arch_circle(width: f64, rise: f64) -> (f64, f64) {
@@ -210,6 +237,16 @@ mod tests {
         assert!(!PAPER.contains(Vector2::new(2401.0, 100.0)));
         assert!(!PAPER.contains(Vector2::new(0.0, -1.0)));
         assert!(!PAPER.contains(Vector2::new(2300.0, 3000.0)));
+    }
+
+    #[test]
+    fn display_names_shape_and_dimensions_in_mm() {
+        assert_eq!(PAPER.to_string(), "arch 4800 × 3600 mm with 1200 mm walls");
+        let rect = Profile::Rect {
+            width_mm: 5000.25,
+            height_mm: 4000.0,
+        };
+        assert_eq!(rect.to_string(), "rectangle 5000.3 × 4000 mm");
     }
 
     #[test]
