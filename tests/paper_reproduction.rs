@@ -60,7 +60,7 @@ fn printed_matrix(report: &str, title: &str) -> [[f64; 4]; 4] {
     m
 }
 
-const EXACT_KEYS: [&str; 16] = [
+const EXACT_KEYS: [&str; 17] = [
     "method",
     "U_mm",
     "V_mm",
@@ -77,6 +77,7 @@ const EXACT_KEYS: [&str; 16] = [
     "pose_left",
     "pose_right",
     "residual",
+    "warnings",
 ];
 
 #[test]

@@ -1,7 +1,8 @@
-//! `jumbo locate`: the carriage pose from the booms' laser alignment, by any method.
+//! `jumbo locate`: the carriage pose from the booms' laser alignment, by any method, with a
+//! warning for each reason to distrust the readings (`locate::consistency`).
 
 use clap::{Args, ValueEnum};
-use jumbo::locate::{FusedOptions, Inputs, Method, RootRule, ThetaSource, locate};
+use jumbo::locate::{FusedOptions, Inputs, Method, RootRule, ThetaSource, consistency, locate};
 use jumbo::rig::Side;
 
 use super::args;
@@ -98,8 +99,9 @@ pub fn run(a: &LocateArgs) -> Result<(), CliError> {
     };
     let method = method_of(a);
     let loc = locate(&inputs, &method).map_err(CliError::input)?;
+    let findings = consistency::findings(&inputs, &loc);
     if a.json {
-        outln!("{}", report::location_json(&loc));
+        outln!("{}", report::location_json(&loc, &findings));
     } else {
         // For a single-boom answer, show what it costs at the other laser if the dual
         // method is right: the paper's Fig. 12 for this parking.
@@ -109,7 +111,7 @@ pub fn run(a: &LocateArgs) -> Result<(), CliError> {
         };
         out!(
             "{}",
-            report::location_text(&loc, &inputs, reference.as_ref())
+            report::location_text(&loc, &inputs, reference.as_ref(), &findings)
         );
     }
     Ok(())

@@ -4,7 +4,7 @@
 use std::fmt::Write;
 
 use jumbo::kinematics::Pose;
-use jumbo::locate::{Inputs, Location};
+use jumbo::locate::{Finding, Inputs, Location};
 use jumbo::rig::Side;
 use serde_json::{Value, json};
 
@@ -21,9 +21,9 @@ fn deg(v: Option<f64>) -> Option<f64> {
     v.map(f64::to_degrees)
 }
 
-/// The `--json` object: exactly the keys of the foundation issue; `null` where the method
-/// cannot fill a key.
-pub fn location_json(loc: &Location) -> Value {
+/// The `--json` object: exactly the keys of the foundation issue, `null` where the method
+/// cannot fill a key, then `warnings`: the findings about the readings as `{code, message}`.
+pub fn location_json(loc: &Location, findings: &[Finding]) -> Value {
     let residual = loc.residual.as_ref().map(|r| {
         json!({
             "conditions": r.conditions.iter().map(|c| json!({
@@ -57,6 +57,10 @@ pub fn location_json(loc: &Location) -> Value {
         "pose_left": loc.pose_left.as_ref().map(pose_rows),
         "pose_right": loc.pose_right.as_ref().map(pose_rows),
         "residual": residual,
+        "warnings": findings.iter().map(|f| json!({
+            "code": f.code,
+            "message": f.message,
+        })).collect::<Vec<_>>(),
     })
 }
 
@@ -82,9 +86,15 @@ fn write_pose(out: &mut String, title: &str, p: &Pose) {
     }
 }
 
-/// The readable report. `reference` is a dual-boom location to compare a single-boom one
-/// against, when both booms' readings were given.
-pub fn location_text(loc: &Location, inputs: &Inputs, reference: Option<&Location>) -> String {
+/// The readable report, ending with one `warning [code]: message` line per finding.
+/// `reference` is a dual-boom location to compare a single-boom one against, when both
+/// booms' readings were given.
+pub fn location_text(
+    loc: &Location,
+    inputs: &Inputs,
+    reference: Option<&Location>,
+    findings: &[Finding],
+) -> String {
     let mut out = String::new();
     let _ = writeln!(
         out,
@@ -136,13 +146,6 @@ pub fn location_text(loc: &Location, inputs: &Inputs, reference: Option<&Locatio
             d.other_root.y,
             d.other_disagreement.to_degrees()
         );
-        if d.amplification > jumbo::locate::dual::AMPLIFICATION_WARNING {
-            let _ = writeln!(
-                out,
-                "  warning: O_C lies {:.1} mm from the line through the lasers, where the triangle degenerates; reading errors are amplified about {:.0}x in the dual solution. Prefer --method fused here.",
-                d.line_distance, d.amplification
-            );
-        }
     }
     if let Some(r) = &loc.residual {
         let verdict = if r.consistent {
@@ -191,6 +194,9 @@ pub fn location_text(loc: &Location, inputs: &Inputs, reference: Option<&Locatio
     }
     if let (Some(reference), Some(est)) = (reference, &loc.carriage_in_face) {
         far_side_error(&mut out, loc, reference, est, inputs);
+    }
+    for f in findings {
+        let _ = writeln!(out, "warning [{}]: {}", f.code, f.message);
     }
     out
 }

@@ -4,10 +4,11 @@
 //! to both booms' ten alignment conditions), [`single`] (the original one-boom method) and
 //! [`total_station`] (the survey of Sec. 3.1). [`alignment`] turns one boom's readings into
 //! T_C^L at θ = 0, [`triangle`] intersects the two circles, and [`attitude`] reads pitch and
-//! roll off a rotation.
+//! roll off a rotation. [`consistency`] says when the readings behind a location disagree.
 
 pub mod alignment;
 pub mod attitude;
+pub mod consistency;
 pub mod dual;
 pub mod fused;
 pub mod single;
@@ -18,6 +19,7 @@ use crate::kinematics::Pose;
 use crate::rig::ReadingError;
 use crate::rig::Side;
 
+pub use consistency::{Finding, ILL_CONDITIONED_TRIANGLE, INCONSISTENT_READINGS, ReadingConcern};
 pub use dual::{DualDetails, RootRule};
 pub use fused::{Condition, FusedOptions, FusedResidual};
 pub use single::ThetaSource;
