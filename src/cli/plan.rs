@@ -7,7 +7,7 @@ use clap::Args;
 use jumbo::face::Face;
 use jumbo::locate::contact::bit_contacts_in_face;
 use jumbo::plan::check::{CheckTolerances, check};
-use jumbo::plan::file::PlanFile;
+use jumbo::plan::file::{PlanFile, Warning};
 use jumbo::plan::pipeline::{PlanError, PlanRequest, Planned, plan};
 use jumbo::render::{SvgOptions, plan_scene, to_svg};
 use jumbo::rig::Side;
@@ -68,8 +68,14 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
         )?,
     };
     let pattern = pattern_file.valid()?;
+    jumbo::pattern::check_site_profile(pattern, &loaded.site).map_err(CliError::input)?;
     let located = locate_pose(&loaded, a.method)?;
     let inputs = inputs(&loaded);
+    // What the readings say about themselves travels with the plan.
+    let warnings: Vec<Warning> = jumbo::locate::consistency::findings(&inputs, &located.location)
+        .into_iter()
+        .map(|f| Warning::new(f.code, f.message))
+        .collect();
     // Both booms start from their laser-alignment configuration.
     let park = Side::BOTH.map(|side| {
         let r = if side == Side::Left {
@@ -93,7 +99,7 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
         method: located.location.method,
         park,
         settings: &loaded.rig.planning,
-        warnings: Vec::new(),
+        warnings,
     };
     let planned = plan(&request).map_err(|e| match e {
         PlanError::Unsafe(_) => CliError::NotBlastable(format!(

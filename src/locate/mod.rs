@@ -5,10 +5,11 @@
 //! [`total_station`] (the survey of Sec. 3.1). [`contact`] finds where the aligned bits touch
 //! the face. [`alignment`] turns one boom's readings into
 //! T_C^L at θ = 0, [`triangle`] intersects the two circles, and [`attitude`] reads pitch and
-//! roll off a rotation.
+//! roll off a rotation. [`consistency`] says when the readings behind a location disagree.
 
 pub mod alignment;
 pub mod attitude;
+pub mod consistency;
 pub mod contact;
 pub mod dual;
 pub mod fused;
@@ -20,6 +21,7 @@ use crate::kinematics::Pose;
 use crate::rig::ReadingError;
 use crate::rig::Side;
 
+pub use consistency::{Finding, ILL_CONDITIONED_TRIANGLE, INCONSISTENT_READINGS, ReadingConcern};
 pub use dual::{DualDetails, RootRule};
 pub use fused::{Condition, FusedOptions, FusedResidual};
 pub use single::ThetaSource;

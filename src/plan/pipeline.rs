@@ -277,9 +277,15 @@ pub fn plan(req: &PlanRequest) -> Result<Planned, PlanError> {
         Err(reason) => return Err(PlanError::Unsafe(reason)),
     };
     if !timeline.parks_enforced {
+        let w = &timeline.park_warnings;
+        let more = match w.len() {
+            0..=2 => String::new(),
+            n => format!("; and {} more", n - 2),
+        };
         return Err(PlanError::Unsafe(format!(
-            "no timing of the chosen orders keeps a boom standing at park clear of the other boom: {}",
-            timeline.park_warnings.join("; ")
+            "no timing of the chosen orders keeps a boom standing at park clear of the other boom ({} overlaps): {}{more}",
+            w.len(),
+            w.iter().take(2).cloned().collect::<Vec<_>>().join("; ")
         )));
     }
     times.timeline_s = t.elapsed().as_secs_f64();
