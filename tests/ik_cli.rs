@@ -51,7 +51,8 @@ fn json_reports_joints_or_reasons_for_every_target() {
     assert!(r[1]["joints"].is_null());
     let reason = r[1]["reason"].as_str().unwrap();
     assert!(
-        reason.contains("joint d6 would need 17086.0 mm") && reason.contains("(1739, 3039)"),
+        reason.contains("joint d6 would need 17086.0 mm")
+            && reason.contains("past its max 3039.0 mm"),
         "{reason}"
     );
     assert_eq!(r[2]["joints"].as_array().unwrap().len(), 6);

@@ -237,7 +237,7 @@ fn target_twenty_metres_away_is_blocked_by_the_feed() {
         "closest configuration stays inside the ranges"
     );
     let why = diagnose(boom, &task, &out, &IkOptions::default());
-    let b = why.blocking.as_ref().expect("a blocking joint");
+    let b = why.blocking().expect("a blocking joint");
     assert_eq!(b.name, "d6");
     // Straight ahead the feed must make up 20000 − 4653 mm beyond its reference extension.
     assert!(
@@ -247,7 +247,7 @@ fn target_twenty_metres_away_is_blocked_by_the_feed() {
     );
     let msg = why.to_string();
     assert!(
-        msg.contains("joint d6 would need") && msg.contains("(1739, 3039) mm"),
+        msg.contains("joint d6 would need") && msg.contains("past its max 3039.0 mm"),
         "{msg}"
     );
     assert!(why.error.position_mm > 10_000.0);
@@ -262,7 +262,7 @@ fn target_behind_the_boom_is_rejected_with_a_reason() {
     assert!(!out.solved);
     let why = diagnose(boom, &task, &out, &IkOptions::default());
     let msg = why.to_string();
-    if let Some(b) = &why.blocking {
+    if let Some(b) = why.blocking() {
         assert!(
             b.needed < boom.joints[b.joint].to_user(boom.joints[b.joint].min)
                 || b.needed > boom.joints[b.joint].to_user(boom.joints[b.joint].max)

@@ -4,7 +4,8 @@
 //! [`task`] states the conditions (a hole: bit on the collar, axis along the direction; a
 //! laser alignment: axis ∥ laser, laser through the target, bit on the face). [`solver`]
 //! finds the joints, one box-constrained [`step`] at a time inside [`bounds`];
-//! [`reach_proof`] can prove a task out of reach. [`mod@aim`] builds the alignment task of the
+//! [`reach_proof`] can prove a task out of reach; [`mod@diagnose`] says why one is
+//! ([`mod@unreachable`]). [`mod@aim`] builds the alignment task of the
 //! foundation issue.
 
 pub mod aim;
@@ -14,8 +15,10 @@ pub mod reach_proof;
 pub mod solver;
 pub mod step;
 pub mod task;
+pub mod unreachable;
 
 pub use aim::{AimError, aim};
-pub use diagnose::{Blocking, Unreachable, diagnose};
+pub use diagnose::diagnose;
 pub use solver::{IkOptions, IkOutcome, solve};
 pub use task::{BitRegion, Row, Task};
+pub use unreachable::{Cause, JointNeed, Relaxed, Unreachable};
