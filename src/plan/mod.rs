@@ -14,6 +14,7 @@ pub mod clearance;
 pub mod collars;
 pub mod depth;
 pub mod file;
+pub mod motion_law;
 pub mod moves;
 pub mod pairs;
 pub mod pipeline;

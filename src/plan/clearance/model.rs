@@ -189,17 +189,44 @@ impl ClearanceModel {
         least
     }
 
+    /// The closest pair of each kind between two booms' solids, exactly (no early stop):
+    /// `[boom-to-boom, arm-to-arm]`, the first over every pair but the two arms (held to
+    /// `boom_to_boom_mm`), the second the two arms (`arm_to_arm_mm`). Each kind's slack is
+    /// against its own margin, so neither hides the other as [`Self::boom_to_boom`]'s one
+    /// least slack can.
+    pub fn boom_to_boom_by_kind(&self, a: &PosedBoom, b: &PosedBoom) -> [Clearance; 2] {
+        let (sa, sb) = (a.solids(), b.solids());
+        let m = &self.geometry.margins;
+        // Per kind: (distance, i, j); pairs ranked by their capsule lower bound, so that a
+        // pair is measured only when that bound is below the kind's best distance so far.
+        let mut pairs = [(0.0, 0, 0); 16];
+        for (k, pair) in pairs.iter_mut().enumerate() {
+            let (i, j) = (k / 4, k % 4);
+            *pair = (sa[i].distance_lower_bound(&sb[j]), i, j);
+        }
+        pairs.sort_unstable_by(|x, y| x.0.total_cmp(&y.0));
+        let mut best = [(f64::INFINITY, 0, 0); 2];
+        for (lower, i, j) in pairs {
+            let kind = usize::from(is_arm(&sa[i].name) && is_arm(&sb[j].name));
+            if lower >= best[kind].0 {
+                continue;
+            }
+            let d = sa[i].signed_distance(&sb[j]);
+            if d < best[kind].0 {
+                best[kind] = (d, i, j);
+            }
+        }
+        let margins = [m.boom_to_boom_mm, m.arm_to_arm_mm];
+        std::array::from_fn(|k| Clearance {
+            a: sa[best[k].1].name,
+            b: sb[best[k].2].name,
+            distance_mm: best[k].0,
+            margin_mm: margins[k],
+        })
+    }
+
     /// The margin between solids named `a` and `b` of the two booms, mm.
     fn pair_margin_mm(&self, a: &SolidName, b: &SolidName) -> f64 {
-        let is_arm = |n: &SolidName| {
-            matches!(
-                n,
-                SolidName::Boom {
-                    part: BoomPart::Arm,
-                    ..
-                }
-            )
-        };
         let m = &self.geometry.margins;
         if is_arm(a) && is_arm(b) {
             m.arm_to_arm_mm
@@ -320,6 +347,17 @@ impl ClearanceModel {
         }
         worst
     }
+}
+
+/// Whether `n` is a boom arm (the pair of arms has its own margin).
+fn is_arm(n: &SolidName) -> bool {
+    matches!(
+        n,
+        SolidName::Boom {
+            part: BoomPart::Arm,
+            ..
+        }
+    )
 }
 
 /// A lower bound on the boom-to-boom slack from [`capsule_bounds_mm`]: the least over solid
