@@ -4,15 +4,15 @@
 //! target against its collar and direction, the ranges, the readings, the drill and move
 //! times, the order of each boom's holes, and the clearance of every configuration to rock
 //! and carriage and of every pair drilled at the same time; then it replays both booms'
-//! whole rounds, moves and waits included ([`super::check_timeline`]). It never trusts a
+//! whole rounds, moves and waits included ([`super::replay`]). It never trusts a
 //! number the planner wrote when it can recompute it.
 
 use nalgebra::{Point3, Translation3, Vector3};
 
-use super::check_timeline::check_timeline;
 use super::clearance::ClearanceModel;
 use super::file::{PLAN_SCHEMA, PlanFile, PlannedHole, pose_from_rows};
 use super::pipeline::face_plane;
+use super::replay::check_timeline;
 use super::settings::PlanningSettings;
 use crate::face::Face;
 use crate::rig::{JointVector, Rig, Side};

@@ -6,10 +6,10 @@
 //! (parry3d), [`sequence`] assigns and orders the holes (search around a Clarabel timing
 //! LP), [`timeline`] times the chosen orders so that no stay or move of one boom comes
 //! too close to the other's. [`pipeline`] runs them in order, [`mod@file`] is the plan file the rig loads, and
-//! [`check`] re-verifies a plan independently of the planner.
+//! [`check`] re-verifies a plan independently of the planner, [`replay`] replaying both
+//! booms' whole rounds under the [`motion_law`] into a clearance report by kind.
 
 pub mod check;
-pub mod check_timeline;
 pub mod clearance;
 pub mod collars;
 pub mod depth;
@@ -18,6 +18,7 @@ pub mod motion_law;
 pub mod moves;
 pub mod pairs;
 pub mod pipeline;
+pub mod replay;
 pub mod sequence;
 pub mod settings;
 pub mod targets;
