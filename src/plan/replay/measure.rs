@@ -214,9 +214,8 @@ fn intervals(scene: &Scene) -> Result<Vec<Interval>, Vec<ReplayFailure>> {
             })
             .fold(0.0, f64::max);
         let steps = (travel / scene.step_mm).ceil();
-        // NaN never passes: `!(x <= cap)` is true for NaN.
         total += steps + 1.0;
-        if !(total <= cap) {
+        if !within(total, cap) {
             return Err(too_many(scene, total));
         }
         out.push(Interval {
@@ -227,6 +226,14 @@ fn intervals(scene: &Scene) -> Result<Vec<Interval>, Vec<ReplayFailure>> {
         });
     }
     Ok(out)
+}
+
+/// Whether `n` samples are within `cap`: a NaN never is.
+fn within(n: f64, cap: f64) -> bool {
+    matches!(
+        n.partial_cmp(&cap),
+        Some(std::cmp::Ordering::Less | std::cmp::Ordering::Equal)
+    )
 }
 
 fn bounds(model: &ClearanceModel) -> [&MotionBound; 2] {
@@ -258,7 +265,7 @@ fn too_many(scene: &Scene, so_far: f64) -> Vec<ReplayFailure> {
     };
     let alone: Vec<ReplayFailure> = needs
         .iter()
-        .filter(|(n, _, _)| !(*n <= cap as f64))
+        .filter(|(n, _, _)| !within(*n, cap as f64))
         .take(MAX_FAILURES_PER_KIND)
         .map(fail)
         .collect();

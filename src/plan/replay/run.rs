@@ -13,7 +13,7 @@ use crate::rig::{Rig, Side};
 
 /// The most samples (moments at which both booms are posed and measured) one replay takes;
 /// a round that needs more is a failure and is not sampled at all. The default 41-hole plan
-/// needs about 2 % of it.
+/// needs about 20 000 at the default 20 mm step.
 pub const MAX_SAMPLES: usize = 200_000;
 
 /// Failures of one kind of clearance listed one by one; beyond them only their count.

@@ -291,7 +291,8 @@ fn the_figures_per_kind_are_the_exact_queries_at_the_stay_configurations() {
 #[test]
 fn broken_numbers_are_failures_not_hangs_or_panics() {
     let [r1, _] = centre_holes(&paper_rig());
-    let cases: [(&str, fn(&mut [BoomRound; 2])); 6] = [
+    type Corrupt = fn(&mut [BoomRound; 2]);
+    let cases: [(&str, Corrupt); 6] = [
         ("start NaN", |r| r[0].stays[0].start_s = f64::NAN),
         ("depart inf", |r| r[0].stays[0].depart_s = f64::INFINITY),
         ("back at park NaN", |r| r[0].back_at_park_s = f64::NAN),
