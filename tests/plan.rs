@@ -251,7 +251,7 @@ fn check_rejects_a_boom_that_waits_where_the_other_boom_then_works() {
             .nth(1)
             .and_then(|r| r.split(' ').next())
             .and_then(|x| x.parse().ok());
-        l.contains(&format!("(at {id_a})"))
+        l.contains(&format!("at {id_a} (waiting)"))
             && l.contains("are too close")
             && t.is_some_and(|t| t >= wait_from && t <= wait_to)
     });

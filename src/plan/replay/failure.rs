@@ -150,14 +150,14 @@ impl std::fmt::Display for ReplayFailure {
                 distance_mm,
                 margin_mm,
             } => {
-                let how = if *distance_mm < 0.0 {
-                    "overlap"
+                let overlap = if *distance_mm < 0.0 {
+                    " (they overlap)"
                 } else {
-                    "are too close"
+                    ""
                 };
                 write!(
                     f,
-                    ": {} and {} {how}, {distance_mm:.1} mm < {kind} margin {margin_mm:.0} mm (breach {:.1} mm)",
+                    ": {} and {} are too close{overlap}, {distance_mm:.1} mm < {kind} margin {margin_mm:.0} mm (breach {:.1} mm)",
                     solids[0],
                     solids[1],
                     margin_mm - distance_mm
