@@ -3,12 +3,21 @@
 //! and when; a park moved into the other boom's way makes `jumbo check` fail.
 
 use assert_cmd::Command;
-use jumbo::plan::file::PlanFile;
+use jumbo::face::Face;
+use jumbo::plan::clearance::ClearanceModel;
+use jumbo::plan::file::{PlanFile, pose_from_rows};
+use jumbo::plan::pipeline::face_plane;
 use jumbo::plan::replay::{
-    Place, ReplayLimits, SLACK_TOLERANCE_MM, SlackKind, compare_reports, model_from_plan, replay,
-    rounds_from_plan,
+    Place, ReplayLimits, SLACK_TOLERANCE_MM, SlackKind, compare_reports, replay, rounds_from_plan,
 };
-use jumbo::rig::paper_rig;
+use jumbo::rig::{Rig, paper_rig};
+
+/// The clearance model of the plan's carriage pose, profile and face, as `check` builds it.
+fn model_from_plan(plan: &PlanFile, rig: &Rig) -> ClearanceModel {
+    let pose = pose_from_rows(&plan.carriage_in_face).unwrap();
+    let face = face_plane(&Face::from(&plan.face));
+    ClearanceModel::new(rig, &rig.planning.clearance, &plan.profile, &face, &pose).unwrap()
+}
 
 fn jumbo(args: &[&str]) -> std::process::Output {
     Command::cargo_bin("jumbo")
@@ -36,7 +45,7 @@ fn the_default_plan_replays_clean_with_the_least_slack_of_every_kind_where_and_w
     let dir = tempfile::tempdir().unwrap();
     let (_, plan) = default_plan(&dir);
     let rig = paper_rig();
-    let model = model_from_plan(&plan, &rig).unwrap();
+    let model = model_from_plan(&plan, &rig);
     let rounds = rounds_from_plan(&plan, &rig);
     let started = std::time::Instant::now();
     let r = replay(&rig, &model, &rounds, &ReplayLimits::default());

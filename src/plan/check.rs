@@ -189,7 +189,7 @@ pub fn check(plan: &PlanFile, rig: &Rig, tol: &CheckTolerances) -> Vec<CheckFail
         }
     }
     check_sequences(plan, rig, settings, tol, &mut fail);
-    check_timeline(plan, rig, &model, tol, &mut fail);
+    check_timeline(plan, rig, &model, tol.time_s, &mut fail);
     // Every pair of holes on different booms drilled at the same time must be clear.
     for (a, ha) in plan.holes.iter().enumerate() {
         for (b, hb) in plan.holes.iter().enumerate().skip(a + 1) {

@@ -1,40 +1,11 @@
 //! The replay's rounds from a plan file (schema 2): user units converted to internal ones
 //! once, each boom's holes in its order; and the hook `check` calls.
 
-use super::super::check::CheckTolerances;
-use super::super::clearance::{ClearanceError, ClearanceModel};
-use super::super::file::{PlanFile, PlannedHole, pose_from_rows};
-use super::super::pipeline::face_plane;
+use super::super::clearance::ClearanceModel;
+use super::super::file::{PlanFile, PlannedHole};
 use super::input::{BoomRound, Stay};
 use super::run::{ReplayLimits, replay};
-use crate::face::Face;
 use crate::rig::{JointVector, Rig, Side};
-
-/// Why the clearance model of a plan file cannot be built.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum PlanModelError {
-    /// The carriage pose is not a rigid transform.
-    #[error("carriage_in_face is not a rigid transform")]
-    Pose,
-    /// The model rejects the rig's clearance section, the profile or the face.
-    #[error("clearance model: {0}")]
-    Clearance(#[from] ClearanceError),
-}
-
-/// The clearance model of `plan`'s carriage pose, profile and face, with `rig`'s solids and
-/// margins.
-pub fn model_from_plan(plan: &PlanFile, rig: &Rig) -> Result<ClearanceModel, PlanModelError> {
-    let pose = pose_from_rows(&plan.carriage_in_face).ok_or(PlanModelError::Pose)?;
-    let face = face_plane(&Face::from(&plan.face));
-    let geometry = &rig.planning.clearance;
-    Ok(ClearanceModel::new(
-        rig,
-        geometry,
-        &plan.profile,
-        &face,
-        &pose,
-    )?)
-}
 
 fn internal(rig: &Rig, side: Side, user: &[f64; 6]) -> JointVector {
     let boom = rig.boom(side);
@@ -66,16 +37,16 @@ pub fn rounds_from_plan(plan: &PlanFile, rig: &Rig) -> [BoomRound; 2] {
     })
 }
 
-/// The replay's failures one by one, for `check`.
+/// The replay's failures one by one, for `check` (`time_tolerance_s`: its timing slack).
 pub(crate) fn check_timeline(
     plan: &PlanFile,
     rig: &Rig,
     model: &ClearanceModel,
-    tol: &CheckTolerances,
+    time_tolerance_s: f64,
     fail: &mut dyn FnMut(Option<&str>, String),
 ) {
     let limits = ReplayLimits {
-        time_tolerance_s: tol.time_s,
+        time_tolerance_s,
         ..ReplayLimits::default()
     };
     let r = replay(rig, model, &rounds_from_plan(plan, rig), &limits);
