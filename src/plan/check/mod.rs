@@ -11,7 +11,7 @@
 //! 4. the depth compensation, re-solved (`depth.rs`);
 //! 5. each boom's sequence, every two configurations standing at the same time (parks
 //!    included), and both booms' whole rounds replayed with their moves
-//!    (`sequence.rs`, [`super::check_timeline`]);
+//!    (`sequence.rs`, [`super::replay`]);
 //! 6. every summary figure (`summary.rs`).
 //!
 //! A plan that is consistent but records a round that is not blastable gets one failure of
@@ -35,7 +35,7 @@ mod summary;
 
 pub use report::{CheckFailure, CheckTolerances, FailureKind};
 
-use super::check_timeline::check_timeline;
+use super::replay::check_timeline;
 use super::clearance::ClearanceModel;
 use super::file::{PLAN_SCHEMA, PlanFile, pose_from_rows};
 use super::pipeline::face_plane;
@@ -110,6 +110,6 @@ fn run(plan: &PlanFile, rig: &Rig, tol: &CheckTolerances, out: &mut Failures) {
     let stands = sequence::standings(plan, &posed, &parks);
     sequence::check_standing_pairs(&model, &stands, tol, out);
     let mut fail = |hole: Option<&str>, reason: String| out.push(hole, reason);
-    check_timeline(plan, rig, &model, tol, &mut fail);
+    check_timeline(plan, rig, &model, tol.time_s, &mut fail);
     summary::check_summary(plan, &model, &posed, &stands, tol, out);
 }

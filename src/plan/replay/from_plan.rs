@@ -1,0 +1,56 @@
+//! The replay's rounds from a plan file (schema 2): user units converted to internal ones
+//! once, each boom's holes in its order; and the hook `check` calls.
+
+use super::super::clearance::ClearanceModel;
+use super::super::file::{PlanFile, PlannedHole};
+use super::input::{BoomRound, Stay};
+use super::run::{ReplayLimits, replay};
+use crate::rig::{JointVector, Rig, Side};
+
+fn internal(rig: &Rig, side: Side, user: &[f64; 6]) -> JointVector {
+    let boom = rig.boom(side);
+    std::array::from_fn(|i| boom.joints[i].from_user(user[i]))
+}
+
+/// Both booms' rounds (left, right) as `plan` states them.
+pub fn rounds_from_plan(plan: &PlanFile, rig: &Rig) -> [BoomRound; 2] {
+    [0, 1].map(|k| {
+        let side = Side::BOTH[k];
+        let mut mine: Vec<&PlannedHole> = plan.holes.iter().filter(|h| h.boom == side).collect();
+        mine.sort_by_key(|h| h.order);
+        let [leave_park_s, back_at_park_s] = plan.park_times_s[k];
+        BoomRound {
+            park: internal(rig, side, &plan.park_joints[k]),
+            leave_park_s,
+            back_at_park_s,
+            stays: mine
+                .into_iter()
+                .map(|h| Stay {
+                    hole: h.id.clone(),
+                    joints: internal(rig, side, &h.joints),
+                    start_s: h.start_s,
+                    end_s: h.end_s,
+                    depart_s: h.depart_s,
+                })
+                .collect(),
+        }
+    })
+}
+
+/// The replay's failures one by one, for `check` (`time_tolerance_s`: its timing slack).
+pub(crate) fn check_timeline(
+    plan: &PlanFile,
+    rig: &Rig,
+    model: &ClearanceModel,
+    time_tolerance_s: f64,
+    fail: &mut dyn FnMut(Option<&str>, String),
+) {
+    let limits = ReplayLimits {
+        time_tolerance_s,
+        ..ReplayLimits::default()
+    };
+    let r = replay(rig, model, &rounds_from_plan(plan, rig), &limits);
+    for f in r.failures {
+        fail(f.hole(), f.to_string());
+    }
+}
