@@ -142,8 +142,8 @@ fn non_finite_numbers_are_refused_by_field_and_hole() {
             Box::new(|p: &mut PlanFile| p.holes[2].joints[4] = f64::NEG_INFINITY),
         ),
         (
-            "holes[2].clearance_mm",
-            Box::new(|p: &mut PlanFile| p.holes[2].clearance_mm = f64::NAN),
+            "holes[2].depart_s",
+            Box::new(|p: &mut PlanFile| p.holes[2].depart_s = f64::INFINITY),
         ),
     ] {
         let err = refused(&mutated(|p| f(p)), &[field, "not a finite number"]);
@@ -160,8 +160,8 @@ fn non_finite_numbers_are_refused_by_field_and_hole() {
             Box::new(|p: &mut PlanFile| p.summary.makespan_s = f64::NAN),
         ),
         (
-            "summary.min_clearance_mm",
-            Box::new(|p: &mut PlanFile| p.summary.min_clearance_mm = f64::INFINITY),
+            "clearance.least[0].slack_mm",
+            Box::new(|p: &mut PlanFile| p.clearance.least[0].slack_mm = f64::NAN),
         ),
         (
             "face.dz_dx",
@@ -323,8 +323,8 @@ fn false_summary_figures_are_refused() {
             }),
         ),
         (
-            "summary.min_clearance_mm",
-            Box::new(|p: &mut PlanFile| p.summary.min_clearance_mm -= 10.0),
+            "clearance: least",
+            Box::new(|p: &mut PlanFile| p.clearance.least[0].slack_mm -= 10.0),
         ),
         (
             "summary.makespan_s",
@@ -347,8 +347,8 @@ fn false_summary_figures_are_refused() {
             Box::new(|p: &mut PlanFile| p.summary.flatness_mm += 5.0),
         ),
         (
-            "clearance_mm",
-            Box::new(|p: &mut PlanFile| p.holes[7].clearance_mm += 5.0),
+            "clearance: hole",
+            Box::new(|p: &mut PlanFile| p.clearance.holes[7].least[0].slack_mm += 5.0),
         ),
     ] {
         refused(&mutated(|p| f(p)), &[field]);

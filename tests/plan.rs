@@ -72,7 +72,8 @@ fn default_pattern_every_hole_planned_or_unreachable_with_a_reason_and_check_pas
         "holes",
         "makespan_s",
         "lower_bound_s",
-        "min_clearance_mm",
+        "clearance",
+        "motion_law",
         "unreachable",
     ] {
         assert!(v.get(key).is_some(), "{key}");
@@ -90,16 +91,15 @@ fn default_pattern_every_hole_planned_or_unreachable_with_a_reason_and_check_pas
         "length_mm",
         "start_s",
         "end_s",
-        "clearance_mm",
+        "least_slack",
     ] {
         assert!(h.get(key).is_some(), "hole key {key}");
     }
-    // Arms may come to 50 mm of each other, everything else to 300 mm; `check` below verifies
-    // each pair against its own margin.
-    assert!(
-        v["min_clearance_mm"].as_f64().unwrap() >= 50.0,
-        "margins held"
-    );
+    // Each kind is held to its own margin: every least slack is positive.
+    for least in v["clearance"]["least"].as_array().unwrap() {
+        assert!(least["slack_mm"].as_f64().unwrap() >= 0.0, "{least}");
+    }
+    assert_eq!(v["motion_law"], "joint_linear");
     assert!(v["makespan_s"].as_f64().unwrap() >= v["lower_bound_s"].as_f64().unwrap());
     let out = jumbo(&["check", &plan_path]);
     assert!(
@@ -364,10 +364,11 @@ fn plan_and_search(
     dir: &tempfile::TempDir,
     rig: &str,
     pattern: &str,
+    site: Option<&str>,
     name: &str,
 ) -> (String, String) {
     let path = dir.path().join(name).display().to_string();
-    let out = jumbo(&[
+    let mut args = vec![
         "plan",
         "--rig",
         rig,
@@ -376,7 +377,11 @@ fn plan_and_search(
         "-o",
         &path,
         "--allow-incomplete",
-    ]);
+    ];
+    if let Some(site) = site {
+        args.extend(["--site", site]);
+    }
+    let out = jumbo(&args);
     assert!(
         out.status.success(),
         "{}",
@@ -399,13 +404,16 @@ fn the_timeline_search_takes_the_same_path_without_reusing_the_incumbents_grid()
     let dir = tempfile::tempdir().unwrap();
     let reuse = rig_with_planning(&dir, "reuse.ron", "(search: (timeline_reuse: true))");
     let fresh = rig_with_planning(&dir, "fresh.ron", "(search: (timeline_reuse: false))");
-    for pattern in [
-        "patterns/paper-roadway-burn.ron",
-        "patterns/paper-roadway-v.ron",
-        "patterns/large-arch-burn.ron",
+    for (pattern, site) in [
+        ("patterns/paper-roadway-burn.ron", None),
+        ("patterns/paper-roadway-v.ron", None),
+        (
+            "patterns/large-arch-burn.ron",
+            Some("examples/large-arch/site.ron"),
+        ),
     ] {
-        let (file_a, search_a) = plan_and_search(&dir, &reuse, pattern, "a.ron");
-        let (file_b, search_b) = plan_and_search(&dir, &fresh, pattern, "b.ron");
+        let (file_a, search_a) = plan_and_search(&dir, &reuse, pattern, site, "a.ron");
+        let (file_b, search_b) = plan_and_search(&dir, &fresh, pattern, site, "b.ron");
         assert_eq!(search_a, search_b, "{pattern}");
         assert!(file_a == file_b, "{pattern}: the plan files differ");
     }

@@ -60,31 +60,48 @@ fn the_papers_readings_travel_with_the_plan_as_inconsistent_readings() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("p.ron");
     let out = jumbo(&["plan", "-o", path.to_str().unwrap(), "--json"]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert!(codes(&v).iter().any(|c| c == "inconsistent-readings"), "{v}");
+    assert!(
+        codes(&v).iter().any(|c| c == "inconsistent-readings"),
+        "{v}"
+    );
     let plan: PlanFile =
         jumbo::ron_text::parse(&std::fs::read_to_string(&path).unwrap(), "p.ron").unwrap();
-    assert!(plan.warnings.iter().any(|w| w.code == "inconsistent-readings"));
+    assert!(
+        plan.warnings
+            .iter()
+            .any(|w| w.code == "inconsistent-readings")
+    );
     let text = jumbo(&["plan"]);
     let text = String::from_utf8_lossy(&text.stdout);
     let first_hole_row = text.find("holes planned").expect("the report's counts");
-    let warning = text.find("warning [inconsistent-readings]").expect("warning in the text");
-    assert!(warning < first_hole_row, "the warning is not at the top:\n{text}");
+    let warning = text
+        .find("warning [inconsistent-readings]")
+        .expect("warning in the text");
+    assert!(
+        warning < first_hole_row,
+        "the warning is not at the top:\n{text}"
+    );
 }
 
 #[test]
 fn exact_readings_raise_no_inconsistent_readings() {
     let (rig, site) = (paper_rig(), paper_site());
-    let scene = |muck_mm, offset_mm, distance_mm, roll_deg, pitch_deg, yaw_deg, left_ahead_mm| Scene {
-        muck_mm,
-        offset_mm,
-        distance_mm,
-        roll_deg,
-        pitch_deg,
-        yaw_deg,
-        left_ahead_mm,
-    };
+    let scene =
+        |muck_mm, offset_mm, distance_mm, roll_deg, pitch_deg, yaw_deg, left_ahead_mm| Scene {
+            muck_mm,
+            offset_mm,
+            distance_mm,
+            roll_deg,
+            pitch_deg,
+            yaw_deg,
+            left_ahead_mm,
+        };
     // Near the paper's parking, tilted and skewed every way. Some cannot be aligned from, and
     // most cannot keep a boom at its laser-alignment park clear of the other's work (exit
     // 3, no report); the ones that plan must raise no `inconsistent-readings`.
@@ -117,11 +134,18 @@ fn exact_readings_raise_no_inconsistent_readings() {
             if out.status.code() == Some(3) {
                 continue;
             }
-            assert!(out.status.success(), "{s:?} {method}: {}", String::from_utf8_lossy(&out.stderr));
+            assert!(
+                out.status.success(),
+                "{s:?} {method}: {}",
+                String::from_utf8_lossy(&out.stderr)
+            );
             planned += 1;
             let v: Value = serde_json::from_slice(&out.stdout).unwrap();
             let c = codes(&v);
-            assert!(!c.iter().any(|c| c == "inconsistent-readings"), "{s:?} {method}: {c:?}");
+            assert!(
+                !c.iter().any(|c| c == "inconsistent-readings"),
+                "{s:?} {method}: {c:?}"
+            );
         }
     }
     assert!(planned >= 2, "only {planned} of {} plans", 2 * scenes.len());
@@ -147,12 +171,21 @@ fn holes_beyond_reach_do_not_shorten_the_drilled_ones() {
             o.to_str().unwrap(),
             "--allow-incomplete",
         ]);
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         jumbo::ron_text::parse(&std::fs::read_to_string(&o).unwrap(), "plan").unwrap()
     };
     let full = plan("full", &text);
     assert!(!full.summary.unreachable.is_empty());
-    let lost: Vec<String> = full.summary.unreachable.iter().map(|u| u.id.clone()).collect();
+    let lost: Vec<String> = full
+        .summary
+        .unreachable
+        .iter()
+        .map(|u| u.id.clone())
+        .collect();
     let reachable: String = text
         .lines()
         .filter(|l| !lost.iter().any(|id| l.contains(&format!("id: \"{id}\""))))

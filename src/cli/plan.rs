@@ -212,7 +212,8 @@ pub fn plan_json(p: &PlanFile) -> serde_json::Value {
             json!({
                 "id": h.id, "kind": h.kind.name(), "boom": h.boom.name(), "order": h.order,
                 "joints": h.joints, "readings": h.readings, "collar": h.collar_mm, "direction": h.direction,
-                "length_mm": h.length_mm, "start_s": h.start_s, "end_s": h.end_s, "depart_s": h.depart_s, "clearance_mm": h.clearance_mm,
+                "length_mm": h.length_mm, "start_s": h.start_s, "end_s": h.end_s, "depart_s": h.depart_s,
+                "least_slack": p.clearance.hole(&h.id).and_then(|s| s.tightest()).map(|s| json!({"kind": s.kind.name(), "slack_mm": s.slack_mm})),
             })
         })
         .collect();
@@ -224,7 +225,10 @@ pub fn plan_json(p: &PlanFile) -> serde_json::Value {
         "holes": holes,
         "makespan_s": p.summary.makespan_s,
         "lower_bound_s": p.summary.lower_bound_s,
-        "min_clearance_mm": p.summary.min_clearance_mm,
+        "round_s": p.summary.round_s,
+        "drilled_m": p.summary.drilled_m,
+        "motion_law": p.motion_law.to_string(),
+        "clearance": serde_json::to_value(&p.clearance).unwrap_or(serde_json::Value::Null),
         "unreachable": p.summary.unreachable.iter().map(|u| json!({"id": u.id, "kind": u.kind.name(), "reason": u.reason})).collect::<Vec<_>>(),
     })
 }
@@ -316,12 +320,18 @@ fn print_report(planned: &Planned, a: &PlanArgs, written: bool) {
         }
     );
     outln!(
-        "  utilisation: left {:.0} %, right {:.0} %; {} conflicting activity pairs; min clearance {:.0} mm",
+        "  utilisation: left {:.0} %, right {:.0} %; {} conflicting activity pairs",
         100.0 * s.utilisation[0],
         100.0 * s.utilisation[1],
         s.conflicts_resolved,
-        s.min_clearance_mm
     );
+    outln!(
+        "  clearance ({}; slack = distance less its own margin):",
+        p.motion_law
+    );
+    for least in &p.clearance.least {
+        outln!("    least {least}");
+    }
     let d = &planned.depth;
     let comp: Vec<f64> = d.holes.iter().map(|h| h.compensation_mm).collect();
     let (lo, hi) = comp
@@ -357,7 +367,7 @@ fn print_report(planned: &Planned, a: &PlanArgs, written: bool) {
         "end s",
         "length",
         "comp mm",
-        "clear mm"
+        "slack mm"
     );
     for h in &p.holes {
         let comp = d
@@ -375,7 +385,10 @@ fn print_report(planned: &Planned, a: &PlanArgs, written: bool) {
             h.end_s,
             h.length_mm,
             comp,
-            h.clearance_mm
+            p.clearance
+                .hole(&h.id)
+                .and_then(|s| s.tightest())
+                .map_or(f64::NAN, |s| s.slack_mm)
         );
     }
     match (&a.output, written) {

@@ -3,6 +3,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::motion_law::MotionLaw;
+use super::replay::ClearanceReport;
 use crate::face::Face;
 use crate::kinematics::Pose;
 use crate::pattern::HoleKind;
@@ -47,6 +49,13 @@ pub struct PlanFile {
     pub park_times_s: [[f64; 2]; 2],
     /// Planned holes in the order they start.
     pub holes: Vec<PlannedHole>,
+    /// How the rig must move each boom between configurations for the clearance below to
+    /// hold: the rig's controller must follow it.
+    pub motion_law: MotionLaw,
+    /// Clearance as slack against each kind's own margin (boom to boom, arm to arm, rock,
+    /// carriage): the round's least per kind with where and when, and each hole's, over
+    /// every moment of the round (stays, waits, parks and moves under `motion_law`).
+    pub clearance: ClearanceReport,
     /// What the planner wants the user to know, each under a stable code.
     pub warnings: Vec<Warning>,
     /// Totals and what could not be planned.
@@ -145,10 +154,6 @@ pub struct PlannedHole {
     /// When the boom leaves this configuration for its next one (or for park), s. Between
     /// `end_s` and `depart_s` it waits here; the move onwards starts at `depart_s`.
     pub depart_s: f64,
-    /// Smallest clearance of this configuration to the rock, the carriage and the other
-    /// boom's hole configurations while this boom stands here (moves meanwhile are kept
-    /// clear by the timeline, with certified sampling), mm.
-    pub clearance_mm: f64,
 }
 
 /// A hole that is not in the plan, and why.
@@ -187,8 +192,6 @@ pub struct PlanSummary {
     pub conflicts_resolved: usize,
     /// The same, by kind.
     pub conflicts: ConflictSummary,
-    /// The smallest clearance of any planned configuration, mm.
-    pub min_clearance_mm: f64,
     /// Largest |distance| of a hole bottom from the target plane (less overdrill), mm.
     pub flatness_mm: f64,
     /// Holes no boom can drill.

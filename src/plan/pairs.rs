@@ -90,11 +90,9 @@ fn hole_clearance(
     Ok(row)
 }
 
-/// Every (left hole, right hole) pair measured: `distance_mm[l][r]` the boom-to-boom
-/// distance and `slack_mm[l][r]` the least distance less its margin (infinite where a boom
-/// has no configuration).
+/// Every (left hole, right hole) pair measured: `slack_mm[l][r]` the least boom-to-boom
+/// distance less its margin (infinite where a boom has no configuration).
 pub(crate) struct PairTable {
-    pub distance_mm: Vec<Vec<f64>>,
     pub slack_mm: Vec<Vec<f64>>,
 }
 
@@ -105,10 +103,10 @@ pub(crate) fn conflicts(model: &ClearanceModel, posed: &Posed) -> (Vec<Conflict>
     let n = posed.len();
     // One row per left hole, in parallel; rows come back in order, so the result does not
     // depend on the thread count.
-    let rows: Vec<Vec<(f64, f64)>> = (0..n)
+    let rows: Vec<Vec<f64>> = (0..n)
         .into_par_iter()
         .map(|a| {
-            let mut row = vec![(f64::INFINITY, f64::INFINITY); n];
+            let mut row = vec![f64::INFINITY; n];
             let Some((pl, _)) = &posed[a][0] else {
                 return row;
             };
@@ -118,7 +116,7 @@ pub(crate) fn conflicts(model: &ClearanceModel, posed: &Posed) -> (Vec<Conflict>
                 }
                 if let Some((pr, _)) = &posed[b][1] {
                     let c = model.boom_to_boom(pl, pr);
-                    *cell = (c.distance_mm, c.slack_mm());
+                    *cell = c.slack_mm();
                 }
             }
             row
@@ -126,22 +124,11 @@ pub(crate) fn conflicts(model: &ClearanceModel, posed: &Posed) -> (Vec<Conflict>
         .collect();
     let mut out = Vec::new();
     for (a, row) in rows.iter().enumerate() {
-        for (b, &(_, slack)) in row.iter().enumerate() {
+        for (b, &slack) in row.iter().enumerate() {
             if slack < 0.0 {
                 out.push(Conflict { left: a, right: b });
             }
         }
     }
-    let column = |i: usize| -> Vec<Vec<f64>> {
-        rows.iter()
-            .map(|r| r.iter().map(|c| if i == 0 { c.0 } else { c.1 }).collect())
-            .collect()
-    };
-    (
-        out,
-        PairTable {
-            distance_mm: column(0),
-            slack_mm: column(1),
-        },
-    )
+    (out, PairTable { slack_mm: rows })
 }

@@ -25,8 +25,10 @@ use super::file::{
     ConflictSummary, DepthRecord, DesignHole, FaceRecord, PLAN_SCHEMA, PlanFile, PlanSummary,
     PlannedHole, Unplanned, Warning, pose_rows,
 };
+use super::motion_law::MotionLaw;
 use super::moves::motion_clashes;
-use super::pairs::{Posed, conflicts, static_clearance};
+use super::pairs::{conflicts, static_clearance};
+use super::replay::{ClearanceReport, ReplayLimits, replay, rounds_from_plan};
 use super::sequence::safe::TimelineProblem;
 use super::sequence::{
     BoomMoves, Conflict, HoleTimes, Instance, Schedule, ScheduleError, TimingError, solve,
@@ -324,7 +326,7 @@ pub fn plan(req: &PlanRequest) -> Result<Planned, PlanError> {
         ));
     }
 
-    let file = plan_file(
+    let mut file = plan_file(
         &FileParts {
             req,
             face: &face,
@@ -333,13 +335,28 @@ pub fn plan(req: &PlanRequest) -> Result<Planned, PlanError> {
             holes: &holes,
             length_mm: &length_mm,
             targets: &targets,
-            posed: &posed,
-            pair_mm: &pairs.distance_mm,
             schedule: &schedule,
             timeline: &timeline,
         },
         warnings,
     );
+    // Every moment of the written round replayed, as `check` will: its clearance report by
+    // kind goes into the plan, and a clash is a round that cannot be drilled as planned.
+    let t = Instant::now();
+    let replayed = replay(
+        req.rig,
+        &model,
+        &rounds_from_plan(&file, req.rig),
+        &ReplayLimits::default(),
+    );
+    if let Some(first) = replayed.failures.first() {
+        return Err(PlanError::Unsafe(format!(
+            "the replay of the planned round finds {} clashes; first: {first}",
+            replayed.failures.len()
+        )));
+    }
+    file.clearance = replayed.report;
+    times.motion_s += t.elapsed().as_secs_f64();
     Ok(Planned {
         file,
         depth_problem,
@@ -432,8 +449,6 @@ struct FileParts<'a> {
     holes: &'a [PlacedHole],
     length_mm: &'a [Option<f64>],
     targets: &'a [[Target; 2]],
-    posed: &'a Posed,
-    pair_mm: &'a [Vec<f64>],
     schedule: &'a Schedule,
     timeline: &'a Timeline,
 }
@@ -447,8 +462,6 @@ fn plan_file(parts: &FileParts, mut warnings: Vec<Warning>) -> PlanFile {
         holes,
         length_mm,
         targets,
-        posed,
-        pair_mm,
         schedule,
         timeline,
     } = *parts;
@@ -467,7 +480,6 @@ fn plan_file(parts: &FileParts, mut warnings: Vec<Warning>) -> PlanFile {
         }
     }
     let mut planned = Vec::with_capacity(stays.len());
-    let mut min_clearance = f64::INFINITY;
     let mut drilled = [0.0f64; 2];
     let mut drilled_mm = [0.0f64; 2];
     for &(k, i, h, arrive, end, depart) in &stays {
@@ -477,15 +489,6 @@ fn plan_file(parts: &FileParts, mut warnings: Vec<Warning>) -> PlanFile {
         };
         drilled[k] += end - arrive;
         drilled_mm[k] += length;
-        // Rock and carriage, and every configuration the other boom stands at meanwhile.
-        let mut clearance = posed[h][k].as_ref().map_or(f64::INFINITY, |p| p.1);
-        for &(_, _, o, oa, _, od) in stays.iter().filter(|s| s.0 != k) {
-            if oa < depart && od > arrive {
-                let d = if k == 0 { pair_mm[h][o] } else { pair_mm[o][h] };
-                clearance = clearance.min(d);
-            }
-        }
-        min_clearance = min_clearance.min(clearance);
         let hole = &holes[h];
         planned.push(PlannedHole {
             id: hole.id.clone(),
@@ -500,7 +503,6 @@ fn plan_file(parts: &FileParts, mut warnings: Vec<Warning>) -> PlanFile {
             start_s: arrive,
             end_s: end,
             depart_s: depart,
-            clearance_mm: clearance,
         });
     }
     planned.sort_by(|a, b| a.start_s.total_cmp(&b.start_s).then(a.boom.cmp(&b.boom)));
@@ -580,6 +582,13 @@ fn plan_file(parts: &FileParts, mut warnings: Vec<Warning>) -> PlanFile {
         ],
         park_times_s: [park_s(0), park_s(1)],
         holes: planned,
+        motion_law: MotionLaw::JointLinear,
+        clearance: ClearanceReport {
+            motion_law: MotionLaw::JointLinear,
+            step_mm: req.settings.motion_step_mm,
+            least: Vec::new(),
+            holes: Vec::new(),
+        },
         warnings,
         summary: PlanSummary {
             makespan_s: ms,
@@ -596,11 +605,6 @@ fn plan_file(parts: &FileParts, mut warnings: Vec<Warning>) -> PlanFile {
                 transit_stay: c.transit_stay,
                 transit_transit: c.transit_transit,
                 binding: tl.stats.binding,
-            },
-            min_clearance_mm: if min_clearance.is_finite() {
-                min_clearance
-            } else {
-                0.0
             },
             flatness_mm,
             unreachable,

@@ -7,6 +7,7 @@ use nalgebra::Vector2;
 
 use super::scene::{Colour, Layer, LegendEntry, Mark, MarkSize, Scene, Style, Symbol};
 use crate::plan::file::PlanFile;
+use crate::plan::replay::SlackKind;
 use crate::rig::Side;
 
 const LEFT: Colour = Colour::rgb(0x1f, 0x77, 0xb4);
@@ -90,10 +91,12 @@ pub fn plan_scene(plan: &PlanFile, unreachable_at: &[(String, Vector2<f64>)]) ->
     Scene {
         title: format!("Plan: {} on rig {}", plan.pattern, plan.rig_id),
         subtitle: format!(
-            "makespan {:.0} s (lower bound {:.0} s), min clearance {:.0} mm, {} holes planned, {} unreachable",
+            "makespan {:.0} s (lower bound {:.0} s), least boom-to-boom slack {:.0} mm, {} holes planned, {} unreachable",
             plan.summary.makespan_s,
             plan.summary.lower_bound_s,
-            plan.summary.min_clearance_mm,
+            plan.clearance
+                .least(SlackKind::BoomToBoom)
+                .map_or(f64::NAN, |s| s.slack_mm),
             plan.holes.len(),
             plan.summary.unreachable.len()
         ),

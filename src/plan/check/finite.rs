@@ -1,9 +1,10 @@
 //! Every number in the plan finite: the first of `check`'s passes, before any work that
 //! scales with the values.
 //!
-//! The plan is walked as a JSON tree, where a NaN or an infinity becomes `null` (the plan
-//! file has no optional fields, so every `null` is a non-finite number). Each one is
-//! reported with its field's path, and under the hole's id where it sits in a hole.
+//! The plan is walked as a JSON tree, where a NaN or an infinity becomes `null`. The plan
+//! file's only optional fields are named in [`OPTIONAL`]; every other `null` is a
+//! non-finite number. Each one is reported with its field's path, and under the hole's id
+//! where it sits in a hole.
 
 use serde_json::Value;
 
@@ -30,9 +31,18 @@ pub(crate) fn check_finite(plan: &PlanFile, out: &mut Failures) {
     }
 }
 
+/// The plan file's optional fields (by their last name), which may be `null`: where the
+/// other boom is at a clearance report's figure, for the kinds of one boom alone.
+const OPTIONAL: [&str; 1] = ["other"];
+
 fn walk(v: &Value, path: &mut String, found: &mut Vec<String>) {
     match v {
-        Value::Null => found.push(path.clone()),
+        Value::Null => {
+            let last = path.rsplit(['.', '[']).next().unwrap_or_default();
+            if !OPTIONAL.contains(&last) {
+                found.push(path.clone());
+            }
+        }
         Value::Array(items) => {
             for (i, item) in items.iter().enumerate() {
                 let len = path.len();

@@ -35,10 +35,11 @@ mod summary;
 
 pub use report::{CheckFailure, CheckTolerances, FailureKind};
 
-use super::replay::check_timeline;
 use super::clearance::ClearanceModel;
 use super::file::{PLAN_SCHEMA, PlanFile, pose_from_rows};
+use super::motion_law::MotionLaw;
 use super::pipeline::face_plane;
+use super::replay::{ReplayLimits, SLACK_TOLERANCE_MM, compare_reports, replay, rounds_from_plan};
 use crate::face::Face;
 use crate::rig::{Rig, Side};
 use report::Failures;
@@ -109,7 +110,25 @@ fn run(plan: &PlanFile, rig: &Rig, tol: &CheckTolerances, out: &mut Failures) {
     sequence::check_sequences(plan, rig, tol, out);
     let stands = sequence::standings(plan, &posed, &parks);
     sequence::check_standing_pairs(&model, &stands, tol, out);
-    let mut fail = |hole: Option<&str>, reason: String| out.push(hole, reason);
-    check_timeline(plan, rig, &model, tol.time_s, &mut fail);
-    summary::check_summary(plan, &model, &posed, &stands, tol, out);
+    summary::check_summary(plan, &model, &stands, tol, out);
+    if plan.motion_law != MotionLaw::JointLinear || plan.clearance.motion_law != plan.motion_law {
+        out.plan(format!(
+            "motion_law {} (clearance report: {}) is not one this check can replay",
+            plan.motion_law, plan.clearance.motion_law
+        ));
+        return;
+    }
+    let limits = ReplayLimits {
+        time_tolerance_s: tol.time_s,
+        ..ReplayLimits::default()
+    };
+    let replayed = replay(rig, &model, &rounds_from_plan(plan, rig), &limits);
+    for f in &replayed.failures {
+        out.push(f.hole(), f.to_string());
+    }
+    if replayed.failures.is_empty() {
+        for m in compare_reports(&plan.clearance, &replayed.report, SLACK_TOLERANCE_MM) {
+            out.plan(format!("clearance: {m}"));
+        }
+    }
 }

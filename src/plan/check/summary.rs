@@ -1,18 +1,17 @@
 //! The summary recomputed: makespan, round time, metres, utilisation, the bound and the gap,
-//! the conflict counts, each hole's clearance and the least of them. No figure the planner
-//! wrote is taken on trust.
+//! the conflict counts. No figure the planner wrote is taken on trust (the clearance report
+//! is recomputed by the replay, in `mod.rs`).
 
 use super::report::{CheckTolerances, Failures};
 use super::sequence::Standing;
-use crate::plan::clearance::{ClearanceModel, PosedBoom};
+use crate::plan::clearance::ClearanceModel;
 use crate::plan::file::PlanFile;
 use crate::rig::Side;
 
-/// Reports every summary figure (and each hole's `clearance_mm`) that the holes do not give.
+/// Reports every summary figure that the holes do not give.
 pub(crate) fn check_summary(
     plan: &PlanFile,
     model: &ClearanceModel,
-    posed: &[Option<(PosedBoom, f64)>],
     stands: &[Standing],
     tol: &CheckTolerances,
     out: &mut Failures,
@@ -81,45 +80,6 @@ pub(crate) fn check_summary(
         out.plan(format!(
             "summary.conflicts.park = {} but at least {park} configurations come within the margin of the other boom's park",
             c.park
-        ));
-    }
-    let mut least = f64::INFINITY;
-    for (i, h) in plan.holes.iter().enumerate() {
-        let Some((_, rock_mm)) = &posed[i] else {
-            continue;
-        };
-        let mut clearance = *rock_mm;
-        let k = usize::from(h.boom == Side::Right);
-        let Some(me) = stands
-            .iter()
-            .find(|st| st.hole.is_some_and(|x| std::ptr::eq(x, h)))
-        else {
-            continue;
-        };
-        for o in stands.iter().filter(|o| o.boom != k && o.hole.is_some()) {
-            if let (true, Some(a), Some(b)) = (
-                o.from_s < h.depart_s && o.to_s > h.start_s,
-                me.posed,
-                o.posed,
-            ) {
-                clearance = clearance.min(model.boom_to_boom(a, b).distance_mm);
-            }
-        }
-        least = least.min(clearance);
-        if !((h.clearance_mm - clearance).abs() <= tol.position_mm) {
-            out.hole(
-                &h.id,
-                format!(
-                    "clearance_mm = {} but its configuration clears rock, carriage and the other boom by {clearance:.2} mm",
-                    h.clearance_mm
-                ),
-            );
-        }
-    }
-    if least.is_finite() && !((s.min_clearance_mm - least).abs() <= tol.position_mm) {
-        out.plan(format!(
-            "summary.min_clearance_mm = {} but the holes' least clearance is {least:.2} mm",
-            s.min_clearance_mm
         ));
     }
 }

@@ -1,10 +1,8 @@
-//! The replay's rounds from a plan file (schema 2): user units converted to internal ones
-//! once, each boom's holes in its order; and the hook `check` calls.
+//! The replay's rounds from a plan file: user units converted to internal ones once, each
+//! boom's holes in its order.
 
-use super::super::clearance::ClearanceModel;
 use super::super::file::{PlanFile, PlannedHole};
 use super::input::{BoomRound, Stay};
-use super::run::{ReplayLimits, replay};
 use crate::rig::{JointVector, Rig, Side};
 
 fn internal(rig: &Rig, side: Side, user: &[f64; 6]) -> JointVector {
@@ -35,22 +33,4 @@ pub fn rounds_from_plan(plan: &PlanFile, rig: &Rig) -> [BoomRound; 2] {
                 .collect(),
         }
     })
-}
-
-/// The replay's failures one by one, for `check` (`time_tolerance_s`: its timing slack).
-pub(crate) fn check_timeline(
-    plan: &PlanFile,
-    rig: &Rig,
-    model: &ClearanceModel,
-    time_tolerance_s: f64,
-    fail: &mut dyn FnMut(Option<&str>, String),
-) {
-    let limits = ReplayLimits {
-        time_tolerance_s,
-        ..ReplayLimits::default()
-    };
-    let r = replay(rig, model, &rounds_from_plan(plan, rig), &limits);
-    for f in r.failures {
-        fail(f.hole(), f.to_string());
-    }
 }

@@ -47,7 +47,6 @@ mod tests;
 
 pub use compare::{ReportMismatch, SLACK_TOLERANCE_MM, compare_reports};
 pub use failure::{Failed, ReplayFailure};
-pub(crate) use from_plan::check_timeline;
 pub use from_plan::rounds_from_plan;
 pub use input::{BoomRound, Stay};
 pub use report::{ClearanceReport, HoleSlack, Place, SlackAt, SlackKind};
