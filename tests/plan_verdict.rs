@@ -234,3 +234,51 @@ fn cut_holes_keep_their_overdrill() {
         );
     }
 }
+
+/// An output that cannot be written leaves every other output of the command as it was.
+#[test]
+fn an_unwritable_output_loses_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let existing = dir.path().join("existing.ron");
+    std::fs::write(&existing, "precious").unwrap();
+    let bad = dir.path().join("no-such-dir").join("x.svg");
+    let out = jumbo(&[
+        "plan",
+        "-o",
+        existing.to_str().unwrap(),
+        "--svg",
+        bad.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(std::fs::read_to_string(&existing).unwrap(), "precious");
+    let csv = dir.path().join("w.csv");
+    std::fs::write(&csv, "precious").unwrap();
+    let out = jumbo(&[
+        "whatif",
+        "--muck",
+        "0",
+        "--muck-diff",
+        "0",
+        "--muck-diff-fb",
+        "0",
+        "--methods",
+        "dual",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--svg",
+        bad.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(1),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_eq!(std::fs::read_to_string(&csv).unwrap(), "precious");
+    let left: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".tmp"))
+        .collect();
+    assert!(left.is_empty(), "temporary files left: {left:?}");
+}

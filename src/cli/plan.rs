@@ -19,7 +19,7 @@ use super::inputs::{SourceArgs, load};
 use super::out::outln;
 use super::pattern_file::{LimitArgs, load as load_pattern, load_text};
 use super::pose::{PoseMethod, inputs, locate_pose};
-use super::write::{write_all_atomic, write_atomic};
+use super::write::write_all_atomic;
 
 /// The default pattern: the paper's roadway with a burn cut.
 const DEFAULT_PATTERN: &str = include_str!("../../patterns/paper-roadway-burn.ron");
@@ -115,9 +115,6 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
         )),
         e => CliError::Failed(e.to_string()),
     })?;
-    if let Some(dir) = &a.dump_problem {
-        dump(dir, &planned)?;
-    }
     let tolerances = CheckTolerances::default();
     let failures: Vec<_> = check(&planned.file, &loaded.rig, &tolerances)
         .into_iter()
@@ -135,7 +132,11 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
     }
     let file = &planned.file;
     let write = file.blastable || a.allow_incomplete;
-    let mut outputs = Vec::new();
+    // Every output is staged, and all are renamed into place only when all could be written.
+    let mut outputs = match &a.dump_problem {
+        Some(dir) => dump(dir, &planned)?,
+        None => Vec::new(),
+    };
     if let (Some(path), true) = (&a.output, write) {
         let text = jumbo::plan::file::to_ron(file)
             .map_err(|e| CliError::Failed(format!("cannot serialise the plan: {e}")))?;
@@ -189,7 +190,8 @@ fn lost_holes(p: &PlanFile) -> Vec<&str> {
         .collect()
 }
 
-fn dump(dir: &std::path::Path, planned: &Planned) -> Result<(), CliError> {
+/// The `--dump-problem` files to write into `dir` (created here).
+fn dump(dir: &std::path::Path, planned: &Planned) -> Result<Vec<(PathBuf, String)>, CliError> {
     std::fs::create_dir_all(dir)
         .map_err(|e| CliError::Failed(format!("cannot create {}: {e}", dir.display())))?;
     let depth = serde_json::to_string_pretty(&planned.depth_problem)
@@ -198,9 +200,11 @@ fn dump(dir: &std::path::Path, planned: &Planned) -> Result<(), CliError> {
         .map_err(|e| CliError::Failed(e.to_string()))?;
     let timeline = serde_json::to_string_pretty(&planned.timeline_problem)
         .map_err(|e| CliError::Failed(e.to_string()))?;
-    write_atomic(&dir.join("depth_qp.json"), &depth)?;
-    write_atomic(&dir.join("schedule.json"), &schedule)?;
-    write_atomic(&dir.join("timeline.json"), &timeline)
+    Ok(vec![
+        (dir.join("depth_qp.json"), depth),
+        (dir.join("schedule.json"), schedule),
+        (dir.join("timeline.json"), timeline),
+    ])
 }
 
 /// The `--json` object of the plan issue.

@@ -19,7 +19,7 @@ use super::whatif_args::WhatifArgs;
 use super::whatif_report::{
     csv, fig13_csv, fig13_svg, figures, muck_plot, print_table, summary_json,
 };
-use super::write::write_atomic;
+use super::write::write_all_atomic;
 
 /// The default pattern, shared with `jumbo plan`.
 const DEFAULT_PATTERN: &str = include_str!("../../patterns/paper-roadway-burn.ron");
@@ -93,18 +93,21 @@ pub fn run(a: &WhatifArgs) -> Result<(), CliError> {
     bar.finish_and_clear();
     let summary = summarise(&outcomes, &ctx.methods);
     let nominal_s = ctx.nominal.makespan_s;
+    // Every output is staged, and all are renamed into place only when all could be written.
+    let mut outputs = Vec::new();
     if let Some(path) = &a.csv {
-        write_atomic(path, &csv(&outcomes, &ctx.methods, nominal_s))?;
+        outputs.push((path.clone(), csv(&outcomes, &ctx.methods, nominal_s)));
     }
     if let Some(path) = &a.svg {
-        write_atomic(path, &muck_plot(&outcomes, &ctx.methods))?;
+        outputs.push((path.clone(), muck_plot(&outcomes, &ctx.methods)));
     }
     if let Some(dir) = &a.paper_figures {
-        paper_figures(dir, &loaded)?;
+        outputs.extend(paper_figures(dir, &loaded)?);
         let errors = hole_errors(&ctx, &paper_parking(), a.trials.max(50) as u64, a.seed);
-        write_atomic(&dir.join("fig13.csv"), &fig13_csv(&errors, pattern))?;
-        write_atomic(&dir.join("fig13.svg"), &fig13_svg(&errors))?;
+        outputs.push((dir.join("fig13.csv"), fig13_csv(&errors, pattern)));
+        outputs.push((dir.join("fig13.svg"), fig13_svg(&errors)));
     }
+    write_all_atomic(&outputs)?;
     let aimable = outcomes.iter().filter(|o| o.methods.is_ok()).count();
     if a.json {
         outln!(
@@ -124,16 +127,20 @@ pub fn run(a: &WhatifArgs) -> Result<(), CliError> {
     Ok(())
 }
 
-/// Figs. 11-12 from the observation's readings: θ_L over ±10° in 0.5° steps.
-fn paper_figures(dir: &std::path::Path, loaded: &super::inputs::Loaded) -> Result<(), CliError> {
+/// Figs. 11-12 from the observation's readings: θ_L over ±10° in 0.5° steps, as the files to
+/// write into `dir` (created here).
+fn paper_figures(
+    dir: &std::path::Path,
+    loaded: &super::inputs::Loaded,
+) -> Result<Vec<(std::path::PathBuf, String)>, CliError> {
     let inputs = super::pose::inputs(loaded);
     let thetas: Vec<f64> = (-20..=20).map(|k| (0.5 * k as f64).to_radians()).collect();
     let (theta_true, points) =
         theta_sweep(&inputs, Side::Left, &thetas).map_err(CliError::input)?;
     std::fs::create_dir_all(dir)
         .map_err(|e| CliError::Failed(format!("cannot create {}: {e}", dir.display())))?;
-    for (name, text) in figures(&points, theta_true) {
-        write_atomic(&dir.join(name), &text)?;
-    }
-    Ok(())
+    Ok(figures(&points, theta_true)
+        .into_iter()
+        .map(|(name, text)| (dir.join(name), text))
+        .collect())
 }
