@@ -94,9 +94,16 @@ fn load_obs(a: &SourceArgs) -> Result<Observation, CliError> {
 
 /// Loads everything `a` names, with the embedded defaults for what it does not.
 pub fn load(a: &SourceArgs) -> Result<Loaded, CliError> {
+    let rig = load_rig(a.rig.as_deref())?;
+    let site = load_site(a.site.as_deref())?;
+    rig.planning
+        .clearance
+        .carriage
+        .fits_in(&site.profile)
+        .map_err(|e| CliError::input(format!("{}: {e}", site.name)))?;
     Ok(Loaded {
-        rig: load_rig(a.rig.as_deref())?,
-        site: load_site(a.site.as_deref())?,
+        rig,
+        site,
         obs: load_obs(a)?,
     })
 }

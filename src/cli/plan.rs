@@ -69,6 +69,8 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
     };
     let pattern = pattern_file.valid()?;
     jumbo::pattern::check_site_profile(pattern, &loaded.site).map_err(CliError::input)?;
+    jumbo::plan::agree::pattern_fits_rig(pattern, &loaded.rig.planning.depth)
+        .map_err(CliError::input)?;
     let located = locate_pose(&loaded, a.method)?;
     let inputs = inputs(&loaded);
     // What the readings say about themselves travels with the plan.

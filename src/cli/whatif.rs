@@ -38,6 +38,8 @@ pub fn run(a: &WhatifArgs) -> Result<(), CliError> {
     };
     let pattern = pattern_file.valid()?;
     jumbo::pattern::check_site_profile(pattern, &loaded.site).map_err(CliError::input)?;
+    jumbo::plan::agree::pattern_fits_rig(pattern, &loaded.rig.planning.depth)
+        .map_err(CliError::input)?;
     let spec = SweepSpec {
         muck_mm: a.muck.clone(),
         muck_left_minus_right_mm: a.muck_diff.clone(),

@@ -7,8 +7,10 @@
 //! LP), [`timeline`] times the chosen orders so that no stay or move of one boom comes
 //! too close to the other's. [`pipeline`] runs them in order, [`mod@file`] is the plan file the rig loads, and
 //! [`check`] re-verifies a plan independently of the planner, [`replay`] replaying both
-//! booms' whole rounds under the [`motion_law`] into a clearance report by kind.
+//! booms' whole rounds under the [`motion_law`] into a clearance report by kind. [`agree`]
+//! says what a pattern must be for the rig to plan it.
 
+pub mod agree;
 pub mod check;
 pub mod clearance;
 pub mod collars;

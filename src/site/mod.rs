@@ -13,6 +13,9 @@ use serde::{Deserialize, Serialize};
 use crate::rig::Side;
 use crate::ron_text::RonError;
 
+/// The largest profile width or height a site may give, mm.
+pub const MAX_PROFILE_MM: f64 = 30_000.0;
+
 /// The paper site's RON text, embedded as the default.
 pub const PAPER_SITE_RON: &str = include_str!("../../examples/paper/site.ron");
 
@@ -93,6 +96,20 @@ pub fn from_ron(text: &str, source_name: &str) -> Result<Site, SiteLoadError> {
         )));
     }
     raw.profile.validate().map_err(invalid)?;
+    let (w, h) = (raw.profile.width(), raw.profile.height());
+    if !(w <= MAX_PROFILE_MM && h <= MAX_PROFILE_MM) {
+        return Err(invalid(format!(
+            "profile: {w} × {h} mm is larger than any drift a jumbo drills (at most {MAX_PROFILE_MM} mm each way)"
+        )));
+    }
+    for (field, p) in [("laser_left_mm", l), ("laser_right_mm", r)] {
+        if !raw.profile.contains(p) {
+            return Err(invalid(format!(
+                "{field}: the laser point ({}, {}) mm is outside the profile ({}) or below the floor",
+                p.x, p.y, raw.profile
+            )));
+        }
+    }
     Ok(Site {
         name: raw.name,
         laser_left: l,

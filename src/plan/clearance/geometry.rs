@@ -86,6 +86,21 @@ pub struct CarriageBodyGeometry {
     pub z_mm: (f64, f64),
 }
 
+impl CarriageBodyGeometry {
+    /// Whether a tunnel of `profile` can hold the carriage body upright: at least its width
+    /// (along Y_C) wide and its height (along Z_C) high. The message names both.
+    pub fn fits_in(&self, profile: &crate::site::Profile) -> Result<(), String> {
+        let width = self.y_mm.1 - self.y_mm.0;
+        let height = self.z_mm.1 - self.z_mm.0;
+        if profile.width() < width || profile.height() < height {
+            return Err(format!(
+                "the site's profile ({profile}) is smaller than the rig's carriage body ({width:.0} mm wide, {height:.0} mm high): the rig cannot stand in it"
+            ));
+        }
+        Ok(())
+    }
+}
+
 /// The smallest distances allowed, mm.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, rename = "Margins")]

@@ -1,0 +1,118 @@
+//! A site the rig cannot work in is bad input (exit 2), named by field and value: lasers
+//! outside the profile or below the floor, a profile smaller than the carriage, or larger
+//! than any drift.
+
+use assert_cmd::Command;
+
+fn site_fails(site: &str, want: &[&str]) {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("site.ron");
+    std::fs::write(&path, site).unwrap();
+    for cmd in ["locate", "plan"] {
+        let out = Command::cargo_bin("jumbo")
+            .unwrap()
+            .args([cmd, "--site", path.to_str().unwrap()])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{cmd}: {err}");
+        for w in want {
+            assert!(err.contains(w), "{cmd}: wanted '{w}' in {err}");
+        }
+    }
+}
+
+fn site(left: (f64, f64), right: (f64, f64), profile: &str) -> String {
+    format!(
+        "Site(name: \"test\", laser_left_mm: ({}, {}), laser_right_mm: ({}, {}), profile: {profile})",
+        left.0, left.1, right.0, right.1
+    )
+}
+
+const PAPER_PROFILE: &str = "Arch(width_mm: 4800.0, height_mm: 3600.0, wall_mm: 1200.0)";
+
+#[test]
+fn a_laser_outside_the_profile_or_below_the_floor_is_refused() {
+    site_fails(
+        &site((2401.0, 1875.0), (-1580.0, 1840.0), PAPER_PROFILE),
+        &["laser_left_mm", "2401", "outside the profile"],
+    );
+    site_fails(
+        &site((1645.0, 1875.0), (-1580.0, -1.0), PAPER_PROFILE),
+        &["laser_right_mm", "below the floor"],
+    );
+    // Above the arch: inside the width, over the roof.
+    site_fails(
+        &site((1645.0, 3500.0), (-1580.0, 1840.0), PAPER_PROFILE),
+        &["laser_left_mm", "3500"],
+    );
+    site_fails(
+        &site((1645.0, 1e20), (-1580.0, 1840.0), PAPER_PROFILE),
+        &["laser_left_mm"],
+    );
+}
+
+#[test]
+fn a_profile_smaller_than_the_carriage_or_larger_than_any_drift_is_refused() {
+    site_fails(
+        &site(
+            (300.0, 900.0),
+            (-300.0, 900.0),
+            "Rect(width_mm: 1200.0, height_mm: 1200.0)",
+        ),
+        &["smaller than the rig's carriage body", "2200 mm wide"],
+    );
+    site_fails(
+        &site(
+            (1645.0, 1875.0),
+            (-1580.0, 1840.0),
+            "Rect(width_mm: 1000000.0, height_mm: 5000.0)",
+        ),
+        &["profile", "at most 30000 mm"],
+    );
+}
+
+#[test]
+fn the_paper_site_still_loads() {
+    let out = Command::cargo_bin("jumbo")
+        .unwrap()
+        .args(["locate", "--site", "examples/paper/site.ron"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+/// A pattern the rig's rods cannot drill, or with no holes, is bad input.
+#[test]
+fn a_round_or_a_hole_past_the_rod_limit_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string("patterns/paper-roadway-burn.ron").unwrap();
+    for (name, edited, want) in [
+        (
+            "round",
+            text.replace("round_mm: 2800.0", "round_mm: 1e9"),
+            "round_mm = 1000000000 mm is outside",
+        ),
+        (
+            "hole",
+            text.replacen("length_mm: 2947.0", "length_mm: 1e9", 1),
+            "length_mm = 1000000000 mm is outside (0, 5200] mm",
+        ),
+    ] {
+        assert_ne!(edited, text, "{name}: the edit did not apply");
+        let path = dir.path().join(format!("{name}.ron"));
+        std::fs::write(&path, edited).unwrap();
+        let out = Command::cargo_bin("jumbo")
+            .unwrap()
+            .args(["plan", "--pattern", path.to_str().unwrap()])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{name}: {err}");
+        assert!(err.contains(want), "{name}: wanted '{want}' in {err}");
+    }
+}
