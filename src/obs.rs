@@ -60,9 +60,60 @@ fn tuple6(t: (f64, f64, f64, f64, f64, f64)) -> Readings {
     [t.0, t.1, t.2, t.3, t.4, t.5]
 }
 
-/// Parses an observation from RON text named `source_name`.
+/// The most muck a survey may report under the tracks, mm.
+pub const MAX_MUCK_MM: f64 = 3000.0;
+
+/// Parses an observation from RON text named `source_name`; a survey's numbers must be
+/// finite and its muck in [0, [`MAX_MUCK_MM`]] (the error points at the field).
 pub fn from_ron(text: &str, source_name: &str) -> Result<Observation, RonError> {
-    crate::ron_text::parse(text, source_name)
+    let obs: Observation = crate::ron_text::parse(text, source_name)?;
+    if let Some(ts) = &obs.total_station {
+        let at = |field: &str, message: String| {
+            let (line, column) = field_position(text, field);
+            RonError::at(source_name, line, column, message)
+        };
+        let points = [
+            ("w_left_m", ts.w_left_m),
+            ("w_right_m", ts.w_right_m),
+            ("w_front_m", ts.w_front_m),
+            ("w_back_m", ts.w_back_m),
+        ];
+        for (field, (x, y, z)) in points {
+            if !(x.is_finite() && y.is_finite() && z.is_finite()) {
+                return Err(at(
+                    field,
+                    format!("total_station.{field} ({x}, {y}, {z}) is not finite"),
+                ));
+            }
+        }
+        if !ts.reference_line_offset_mm.is_finite() {
+            return Err(at(
+                "reference_line_offset_mm",
+                format!(
+                    "total_station.reference_line_offset_mm = {} is not finite",
+                    ts.reference_line_offset_mm
+                ),
+            ));
+        }
+        if let Some(m) = ts.muck_mm
+            && !(0.0..=MAX_MUCK_MM).contains(&m)
+        {
+            return Err(at(
+                "muck_mm",
+                format!("total_station.muck_mm = {m} mm is outside [0, {MAX_MUCK_MM}] mm"),
+            ));
+        }
+    }
+    Ok(obs)
+}
+
+/// The 1-based line and column of the first `field:` in `text`, or (1, 1).
+fn field_position(text: &str, field: &str) -> (usize, usize) {
+    let key = format!("{field}:");
+    text.lines()
+        .enumerate()
+        .find_map(|(i, l)| l.find(&key).map(|c| (i + 1, c + 1)))
+        .unwrap_or((1, 1))
 }
 
 /// The paper's observation.

@@ -116,3 +116,30 @@ fn a_round_or_a_hole_past_the_rod_limit_is_refused() {
         assert!(err.contains(want), "{name}: wanted '{want}' in {err}");
     }
 }
+
+/// A survey with negative (or non-finite) muck is bad input pointing at the field.
+#[test]
+fn a_survey_with_negative_muck_is_refused_at_its_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string("examples/paper/obs.ron").unwrap();
+    for (value, want) in [
+        (
+            "Some(-5.0)",
+            "total_station.muck_mm = -5 mm is outside [0, 3000] mm",
+        ),
+        ("Some(NaN)", "total_station.muck_mm = NaN mm is outside"),
+    ] {
+        let edited = text.replace("muck_mm: Some(420.0)", &format!("muck_mm: {value}"));
+        assert_ne!(edited, text);
+        let path = dir.path().join("obs.ron");
+        std::fs::write(&path, edited).unwrap();
+        let out = Command::cargo_bin("jumbo")
+            .unwrap()
+            .args(["locate", "--obs", path.to_str().unwrap()])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{err}");
+        assert!(err.contains(want) && err.contains("obs.ron:15:"), "{err}");
+    }
+}
