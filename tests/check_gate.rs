@@ -102,6 +102,7 @@ fn harmless_edits_pass() {
         ("comments", commented),
         ("field order", reordered),
     ] {
+        assert_ne!(&t, text, "{name}: the edit did not apply");
         let (code, _, err) = check_text(&t, &[]);
         assert_eq!(code, 0, "{name}: {err}");
     }
@@ -438,4 +439,50 @@ fn a_round_that_cannot_be_blasted_exits_3_and_is_written_only_when_allowed() {
         err.contains("blastable is true but the holes say false"),
         "{err}"
     );
+}
+
+/// A plan that hides what it lost is refused: the `holes-unreachable` warning removed, or a
+/// lost hole without its reason.
+#[test]
+fn a_plan_that_hides_a_lost_hole_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("v.ron");
+    let out = jumbo(&[
+        "plan",
+        "--pattern",
+        "patterns/paper-roadway-v.ron",
+        "-o",
+        path.to_str().unwrap(),
+        "--allow-incomplete",
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    let text = std::fs::read_to_string(&path).unwrap();
+    let plan: PlanFile = jumbo::ron_text::parse(&text, "v.ron").unwrap();
+    let lost = plan
+        .summary
+        .unreachable
+        .iter()
+        .find(|u| !u.kind.is_cut_family())
+        .expect("a lost hole outside the cut")
+        .id
+        .clone();
+    let mut hidden = plan.clone();
+    hidden.warnings.retain(|w| w.code != "holes-unreachable");
+    let (code, _, err) = check_text(
+        &jumbo::plan::file::to_ron(&hidden).unwrap(),
+        &["--allow-incomplete"],
+    );
+    assert_eq!(code, 1, "{err}");
+    assert!(
+        err.contains(&format!("no holes-unreachable warning names {lost}")),
+        "{err}"
+    );
+    let mut silent = plan.clone();
+    silent.summary.unreachable[0].reason = " ".into();
+    let (code, _, err) = check_text(
+        &jumbo::plan::file::to_ron(&silent).unwrap(),
+        &["--allow-incomplete"],
+    );
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("without a reason"), "{err}");
 }

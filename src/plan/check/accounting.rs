@@ -76,6 +76,9 @@ pub(crate) fn check_accounting(plan: &PlanFile, tol: &CheckTolerances, out: &mut
         if planned.contains(u.id.as_str()) {
             out.hole(&u.id, "is both planned and listed as unreachable".into());
         }
+        if u.reason.trim().is_empty() {
+            out.hole(&u.id, "is listed as unreachable without a reason".into());
+        }
         match design.get(u.id.as_str()) {
             None => out.hole(
                 &u.id,
@@ -104,6 +107,31 @@ pub(crate) fn check_accounting(plan: &PlanFile, tol: &CheckTolerances, out: &mut
             missing.len(),
             missing.join(", ")
         ));
+    }
+    // Every lost hole outside the cut is named by the plan's `holes-unreachable` warning.
+    let others: Vec<&str> = plan
+        .summary
+        .unreachable
+        .iter()
+        .filter(|u| !u.kind.is_cut_family())
+        .map(|u| u.id.as_str())
+        .collect();
+    if !others.is_empty() {
+        let named = |id: &str| {
+            plan.warnings.iter().any(|w| {
+                w.code == "holes-unreachable"
+                    && w.message
+                        .split(|c: char| c == ',' || c == ':' || c.is_whitespace())
+                        .any(|word| word == id)
+            })
+        };
+        let unnamed: Vec<&str> = others.iter().copied().filter(|id| !named(id)).collect();
+        if !unnamed.is_empty() {
+            out.plan(format!(
+                "warnings: no holes-unreachable warning names {}",
+                unnamed.join(", ")
+            ));
+        }
     }
     let cut_lost: Vec<&str> = plan
         .design
