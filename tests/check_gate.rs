@@ -486,3 +486,84 @@ fn a_plan_that_hides_a_lost_hole_is_refused() {
     assert_eq!(code, 1, "{err}");
     assert!(err.contains("without a reason"), "{err}");
 }
+
+/// Given the pattern and the site, `check` holds the recorded design and profile to them: a
+/// lost cut hole relabelled as stoping in both the design and the lost list (which the file
+/// alone cannot tell from a real stoping hole) is caught.
+#[test]
+fn the_design_and_profile_are_held_to_the_pattern_and_site_when_given() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("v.ron");
+    let v = "patterns/paper-roadway-v.ron";
+    let out = jumbo(&[
+        "plan",
+        "--pattern",
+        v,
+        "-o",
+        path.to_str().unwrap(),
+        "--allow-incomplete",
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    let text = std::fs::read_to_string(&path).unwrap();
+    let plan: PlanFile = jumbo::ron_text::parse(&text, "v.ron").unwrap();
+    let (code, _, err) = check_text(
+        &text,
+        &[
+            "--allow-incomplete",
+            "--pattern",
+            v,
+            "--site",
+            "examples/paper/site.ron",
+        ],
+    );
+    assert_eq!(code, 0, "{err}");
+    // Relabel every lost cut hole as stoping, name them in the warning, claim blastable.
+    let mut fake = plan.clone();
+    let lost: Vec<String> = fake
+        .summary
+        .unreachable
+        .iter()
+        .filter(|u| u.kind.is_cut_family())
+        .map(|u| u.id.clone())
+        .collect();
+    for u in fake
+        .summary
+        .unreachable
+        .iter_mut()
+        .filter(|u| lost.contains(&u.id))
+    {
+        u.kind = HoleKind::Stoping;
+    }
+    for d in fake.design.iter_mut().filter(|d| lost.contains(&d.id)) {
+        d.kind = HoleKind::Stoping;
+    }
+    fake.blastable = true;
+    for w in fake
+        .warnings
+        .iter_mut()
+        .filter(|w| w.code == "holes-unreachable")
+    {
+        w.message = format!("{}, {}", w.message, lost.join(", "));
+    }
+    let fake = jumbo::plan::file::to_ron(&fake).unwrap();
+    let (code, _, err) = check_text(&fake, &[]);
+    assert_eq!(code, 0, "the file alone cannot tell: {err}");
+    let (code, _, err) = check_text(&fake, &["--pattern", v]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("is not the pattern's hole C1 (cut"), "{err}");
+    // A larger tunnel written into the plan is caught by the site.
+    let mut wide = plan.clone();
+    wide.profile = jumbo::site::Profile::Rect {
+        width_mm: 9000.0,
+        height_mm: 6000.0,
+    };
+    let (code, _, err) = check_text(
+        &jumbo::plan::file::to_ron(&wide).unwrap(),
+        &["--allow-incomplete", "--site", "examples/paper/site.ron"],
+    );
+    assert_eq!(code, 1, "{err}");
+    assert!(
+        err.contains("profile: the plan was checked against"),
+        "{err}"
+    );
+}

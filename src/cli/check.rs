@@ -6,12 +6,13 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use jumbo::plan::check::{CheckTolerances, check};
+use jumbo::plan::check::{CheckTolerances, check, check_against_pattern, check_against_site};
 use jumbo::plan::file::{PLAN_SCHEMA, PlanFile};
 
 use super::error::CliError;
-use super::inputs::{load_rig, read_text};
+use super::inputs::{load_rig, load_site, read_text};
 use super::out::outln;
+use super::pattern_file::{LimitArgs, load as load_pattern};
 
 /// Arguments of `jumbo check`.
 #[derive(Debug, Clone, Args)]
@@ -21,10 +22,18 @@ pub struct CheckArgs {
     /// Rig description (RON). Default: the paper's rig.
     #[arg(long, value_name = "FILE")]
     pub rig: Option<PathBuf>,
+    /// The pattern the plan was made from: its recorded design must be this pattern's holes.
+    #[arg(long, value_name = "FILE")]
+    pub pattern: Option<PathBuf>,
+    /// The site the plan was made for: its recorded profile must be this site's.
+    #[arg(long, value_name = "FILE")]
+    pub site: Option<PathBuf>,
     /// Accept a plan whose round is not blastable (written by `jumbo plan
     /// --allow-incomplete`) when it is otherwise correct. Without it such a plan exits 3.
     #[arg(long)]
     pub allow_incomplete: bool,
+    #[command(flatten)]
+    pub limits: LimitArgs,
 }
 
 /// A plan file's schema, whatever else it holds.
@@ -50,7 +59,15 @@ pub fn run(a: &CheckArgs) -> Result<(), CliError> {
     }
     let plan: PlanFile =
         jumbo::ron_text::parse(&text, &name).map_err(|e| CliError::ron(&e, &text))?;
-    let failures = check(&plan, &rig, &CheckTolerances::default());
+    let mut failures = check(&plan, &rig, &CheckTolerances::default());
+    if let Some(path) = &a.pattern {
+        let loaded = load_pattern(path, &a.limits.limits())?;
+        failures.extend(check_against_pattern(&plan, loaded.valid()?));
+    }
+    if a.site.is_some() {
+        let site = load_site(a.site.as_deref())?;
+        failures.extend(check_against_site(&plan, &site));
+    }
     let (verdict, invalid): (Vec<_>, Vec<_>) = failures.iter().partition(|f| f.is_verdict());
     if let Some(first) = invalid.first() {
         for f in &invalid {

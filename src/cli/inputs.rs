@@ -57,7 +57,8 @@ pub fn load_rig(path: Option<&Path>) -> Result<Rig, CliError> {
     })
 }
 
-fn load_site(path: Option<&Path>) -> Result<Site, CliError> {
+/// Loads the site at `path`, or the paper's.
+pub fn load_site(path: Option<&Path>) -> Result<Site, CliError> {
     let Some(path) = path else {
         return Ok(jumbo::site::paper_site());
     };

@@ -14,6 +14,9 @@
 //!    (`sequence.rs`, [`super::replay`]);
 //! 6. every summary figure (`summary.rs`).
 //!
+//! Given the pattern and the site as well, [`check_against_pattern`] and
+//! [`check_against_site`] hold the recorded design and profile to them (`sources.rs`).
+//!
 //! A plan that is consistent but records a round that is not blastable gets one failure of
 //! kind [`FailureKind::NotBlastable`], the verdict; every other failure is
 //! [`FailureKind::Invalid`]. It never trusts a number the planner wrote when it can
@@ -31,9 +34,11 @@ mod hole;
 mod ranges;
 mod report;
 mod sequence;
+mod sources;
 mod summary;
 
 pub use report::{CheckFailure, CheckTolerances, FailureKind};
+pub use sources::{check_against_pattern, check_against_site};
 
 use super::clearance::ClearanceModel;
 use super::file::{PLAN_SCHEMA, PlanFile, pose_from_rows};
