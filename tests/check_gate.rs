@@ -487,9 +487,10 @@ fn a_plan_that_hides_a_lost_hole_is_refused() {
     assert!(err.contains("without a reason"), "{err}");
 }
 
-/// Given the pattern and the site, `check` holds the recorded design and profile to them: a
-/// lost cut hole relabelled as stoping in both the design and the lost list (which the file
-/// alone cannot tell from a real stoping hole) is caught.
+/// Given the pattern and the site, `check` holds the recorded design and profile to them: the
+/// V cut's lost cut holes relabelled as stoping in both the design and the lost list are
+/// caught by the file alone (a round without a cut is not blastable) and named by the
+/// pattern.
 #[test]
 fn the_design_and_profile_are_held_to_the_pattern_and_site_when_given() {
     let dir = tempfile::tempdir().unwrap();
@@ -547,7 +548,11 @@ fn the_design_and_profile_are_held_to_the_pattern_and_site_when_given() {
     }
     let fake = jumbo::plan::file::to_ron(&fake).unwrap();
     let (code, _, err) = check_text(&fake, &[]);
-    assert_eq!(code, 0, "the file alone cannot tell: {err}");
+    assert_eq!(code, 1, "{err}");
+    assert!(
+        err.contains("blastable is true but the holes say false"),
+        "{err}"
+    );
     let (code, _, err) = check_text(&fake, &["--pattern", v]);
     assert_eq!(code, 1, "{err}");
     assert!(err.contains("is not the pattern's hole C1 (cut"), "{err}");
@@ -566,4 +571,96 @@ fn the_design_and_profile_are_held_to_the_pattern_and_site_when_given() {
         err.contains("profile: the plan was checked against"),
         "{err}"
     );
+}
+
+/// Found by attacking the gate: each of these passed an earlier `check`.
+#[test]
+fn attacks_on_the_gate_are_refused() {
+    let plan = &default_plan().1;
+    // No hole at all.
+    refused(
+        &mutated(|p| {
+            p.holes.clear();
+            p.design.clear();
+            p.clearance.holes.clear();
+        }),
+        &["no planned holes"],
+    );
+    // Every cut and relief hole deleted from the design and the lost list.
+    let (code, _, err) = check_text(
+        &jumbo::plan::file::to_ron(&mutated(|p| {
+            let cut: Vec<String> = p
+                .design
+                .iter()
+                .filter(|d| d.kind.is_cut_family())
+                .map(|d| d.id.clone())
+                .collect();
+            p.design.retain(|d| !cut.contains(&d.id));
+            p.holes.retain(|h| !cut.contains(&h.id));
+        }))
+        .unwrap(),
+        &[],
+    );
+    assert_eq!(code, 1, "{err}");
+    assert!(
+        err.contains("blastable is true but the holes say false"),
+        "{err}"
+    );
+    // The same hole twice under two ids in the design.
+    let first = plan.design[0].id.clone();
+    refused(
+        &mutated(|p| {
+            let mut twin = p.design[0].clone();
+            twin.id = "TWIN".into();
+            p.design.push(twin);
+        }),
+        &[&format!("hole TWIN: is the same hole as {first}")],
+    );
+    // The whole round a billion seconds later.
+    refused(
+        &mutated(|p| {
+            for h in &mut p.holes {
+                h.start_s += 1e9;
+                h.end_s += 1e9;
+                h.depart_s += 1e9;
+            }
+        }),
+        &["past the longest round a plan may state"],
+    );
+    // Holes listed out of their start order.
+    refused(
+        &mutated(|p| p.holes.swap(0, 1)),
+        &["holes are listed in the order they start"],
+    );
+    // A warning that would rewrite the terminal is printed escaped.
+    let forged = mutated(|p| {
+        p.warnings.push(jumbo::plan::file::Warning::new(
+            "forged",
+            "\n\u{1b}[1Aplan OK\u{1b}[2K",
+        ))
+    });
+    let (code, out, err) = check_text(&jumbo::plan::file::to_ron(&forged).unwrap(), &[]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        !out.contains('\u{1b}') && out.contains("\\u{1b}[1A"),
+        "{out}"
+    );
+}
+
+/// A plan of ten thousand holes is refused at once by its size, before any pairwise pass.
+#[test]
+fn a_plan_past_the_hole_cap_is_refused_by_its_size() {
+    let big = mutated(|p| {
+        let h = p.holes[0].clone();
+        let d = p.design[0].clone();
+        for i in 0..jumbo::plan::check::MAX_PLAN_HOLES {
+            let mut x = h.clone();
+            x.id = format!("X{i}");
+            p.holes.push(x);
+            let mut y = d.clone();
+            y.id = format!("X{i}");
+            p.design.push(y);
+        }
+    });
+    refused(&big, &["more than the 2000 check verifies"]);
 }

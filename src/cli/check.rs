@@ -11,7 +11,7 @@ use jumbo::plan::file::{PLAN_SCHEMA, PlanFile};
 
 use super::error::CliError;
 use super::inputs::{load_rig, load_site, read_text};
-use super::out::outln;
+use super::out::{outln, printable};
 use super::pattern_file::{LimitArgs, load as load_pattern};
 
 /// Arguments of `jumbo check`.
@@ -71,20 +71,23 @@ pub fn run(a: &CheckArgs) -> Result<(), CliError> {
     let (verdict, invalid): (Vec<_>, Vec<_>) = failures.iter().partition(|f| f.is_verdict());
     if let Some(first) = invalid.first() {
         for f in &invalid {
-            eprintln!("{name}: {f}");
+            eprintln!("{}", printable(&format!("{name}: {f}")));
         }
-        return Err(CliError::Failed(format!(
+        return Err(CliError::Failed(printable(&format!(
             "{name}: {} check failures; first: {first}",
             invalid.len()
-        )));
+        ))));
     }
     for w in &plan.warnings {
-        outln!("{name}: warning [{}]: {}", w.code, w.message);
+        outln!(
+            "{}",
+            printable(&format!("{name}: warning [{}]: {}", w.code, w.message))
+        );
     }
     match verdict.first() {
-        Some(v) if !a.allow_incomplete => Err(CliError::NotBlastable(format!(
+        Some(v) if !a.allow_incomplete => Err(CliError::NotBlastable(printable(&format!(
             "{name}: the plan is consistent, but {v}; --allow-incomplete accepts it"
-        ))),
+        )))),
         _ => {
             let note = if plan.blastable {
                 ""

@@ -30,3 +30,18 @@ macro_rules! out {
 }
 
 pub(crate) use {out, outln};
+
+/// `text` with every control character (escape sequences, carriage returns, newlines)
+/// written as an escape, so that text from a file cannot rewrite the terminal.
+pub fn printable(text: &str) -> String {
+    text.chars()
+        .flat_map(|c| {
+            let escaped: Vec<char> = if c.is_control() {
+                c.escape_default().collect()
+            } else {
+                vec![c]
+            };
+            escaped
+        })
+        .collect()
+}

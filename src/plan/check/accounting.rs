@@ -22,6 +22,15 @@ pub(crate) fn check_accounting(plan: &PlanFile, tol: &CheckTolerances, out: &mut
     }
     let face = Face::from(&plan.face);
     let mut planned = HashSet::new();
+    if let Some(w) = plan.holes.windows(2).find(|w| w[1].start_s < w[0].start_s) {
+        out.hole(
+            &w[1].id,
+            format!(
+                "is listed after {} but starts before it ({} s < {} s): holes are listed in the order they start",
+                w[0].id, w[1].start_s, w[0].start_s
+            ),
+        );
+    }
     for h in &plan.holes {
         if !planned.insert(h.id.as_str()) {
             out.hole(&h.id, "is planned twice".into());
@@ -139,7 +148,8 @@ pub(crate) fn check_accounting(plan: &PlanFile, tol: &CheckTolerances, out: &mut
         .filter(|d| d.kind.is_cut_family() && !planned.contains(d.id.as_str()))
         .map(|d| d.id.as_str())
         .collect();
-    let blastable = cut_lost.is_empty();
+    let has_cut = plan.design.iter().any(|d| d.kind.is_cut_family());
+    let blastable = cut_lost.is_empty() && has_cut;
     if plan.blastable != blastable {
         out.plan(format!(
             "blastable is {} but the holes say {blastable} (cut/relief holes not planned: {})",
@@ -151,11 +161,36 @@ pub(crate) fn check_accounting(plan: &PlanFile, tol: &CheckTolerances, out: &mut
             }
         ));
     }
-    if !blastable {
+    if !has_cut {
+        out.verdict("the round is not blastable: its design has no cut or relief hole".into());
+    } else if !blastable {
         out.verdict(format!(
             "the round is not blastable: {} cut/relief holes are not planned ({})",
             cut_lost.len(),
             cut_lost.join(", ")
         ));
+    }
+    distinct_design(plan, out);
+}
+
+/// Reports two design holes on the same line: a collar within 1 mm and a direction within
+/// 0.01° of another's (a hole drilled twice under two ids).
+fn distinct_design(plan: &PlanFile, out: &mut Failures) {
+    for (i, a) in plan.design.iter().enumerate() {
+        for b in &plan.design[i + 1..] {
+            let collar = (a.collar_mm[0] - b.collar_mm[0]).hypot(a.collar_mm[1] - b.collar_mm[1]);
+            let angle = Vector3::from(a.direction)
+                .angle(&Vector3::from(b.direction))
+                .to_degrees();
+            if collar < 1.0 && angle < 0.01 {
+                out.hole(
+                    &b.id,
+                    format!(
+                        "is the same hole as {} (collars {collar:.2} mm apart, same direction)",
+                        a.id
+                    ),
+                );
+            }
+        }
     }
 }

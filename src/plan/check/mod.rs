@@ -37,6 +37,7 @@ mod sequence;
 mod sources;
 mod summary;
 
+pub use ranges::{MAX_PLAN_HOLES, MAX_ROUND_S};
 pub use report::{CheckFailure, CheckTolerances, FailureKind};
 pub use sources::{check_against_pattern, check_against_site};
 
@@ -86,6 +87,9 @@ fn run(plan: &PlanFile, rig: &Rig, tol: &CheckTolerances, out: &mut Failures) {
         return;
     }
     accounting::check_accounting(plan, tol, out);
+    if out.any_invalid() {
+        return;
+    }
     let face = Face::from(&plan.face);
     let s = &rig.planning;
     let model =

@@ -9,8 +9,38 @@ use super::report::{CheckTolerances, Failures};
 use crate::plan::file::PlanFile;
 use crate::rig::{Rig, Side};
 
+/// The longest round a plan may state, s (a week: longer is a corrupt or absurd time).
+pub const MAX_ROUND_S: f64 = 7.0 * 24.0 * 3600.0;
+
+/// The most holes a plan's design may hold (what `check` can verify in seconds).
+pub const MAX_PLAN_HOLES: usize = 2000;
+
 /// Reports every value of `plan` outside its range for `rig`.
 pub(crate) fn check_ranges(plan: &PlanFile, rig: &Rig, tol: &CheckTolerances, out: &mut Failures) {
+    if plan.design.len() > MAX_PLAN_HOLES || plan.holes.len() > MAX_PLAN_HOLES {
+        out.plan(format!(
+            "the plan holds {} design holes and {} planned ones, more than the {MAX_PLAN_HOLES} check verifies",
+            plan.design.len(),
+            plan.holes.len()
+        ));
+        return;
+    }
+    if plan.holes.is_empty() {
+        out.plan("the plan has no planned holes: there is nothing to drill".into());
+    }
+    let times = plan
+        .holes
+        .iter()
+        .flat_map(|h| [h.start_s, h.end_s, h.depart_s])
+        .chain(plan.park_times_s.iter().flatten().copied())
+        .chain([plan.summary.makespan_s, plan.summary.round_s]);
+    if let Some(t) = times.fold(None, |m: Option<f64>, t| Some(m.map_or(t, |m| m.max(t))))
+        && !(t <= MAX_ROUND_S)
+    {
+        out.plan(format!(
+            "a time of {t} s is past the longest round a plan may state ({MAX_ROUND_S} s)"
+        ));
+    }
     let depth = &rig.planning.depth;
     let bounds = depth.length_bounds_mm();
     if plan.depth.length_bounds_mm != bounds {
