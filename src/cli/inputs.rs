@@ -1,6 +1,7 @@
 //! Reading the rig, site and observation files, or falling back to the embedded paper
 //! defaults. Every failure is bad input (exit code 2) naming the file.
 
+use std::io::Read;
 use std::path::{Path, PathBuf};
 
 use clap::Args;
@@ -39,10 +40,26 @@ pub struct Loaded {
     pub obs: Observation,
 }
 
-/// Reads a text file, or says which file could not be read.
+/// Largest input file jumbo reads (rig, site, pattern, observation, plan): 4 MiB. The
+/// read stops there, so a device or a runaway file cannot exhaust memory.
+pub const MAX_INPUT_BYTES: u64 = 4 * 1024 * 1024;
+
+/// Reads a text file of at most [`MAX_INPUT_BYTES`], or says which file could not be read.
 pub fn read_text(path: &Path) -> Result<String, CliError> {
-    std::fs::read_to_string(path)
-        .map_err(|e| CliError::input(format!("cannot read {}: {e}", path.display())))
+    let cannot =
+        |e: &dyn std::fmt::Display| CliError::input(format!("cannot read {}: {e}", path.display()));
+    let file = std::fs::File::open(path).map_err(|e| cannot(&e))?;
+    let mut bytes = Vec::new();
+    file.take(MAX_INPUT_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| cannot(&e))?;
+    if bytes.len() as u64 > MAX_INPUT_BYTES {
+        return Err(CliError::input(format!(
+            "{}: the file is larger than the cap of {MAX_INPUT_BYTES} bytes (4 MiB) on an input file",
+            path.display()
+        )));
+    }
+    String::from_utf8(bytes).map_err(|e| cannot(&e))
 }
 
 /// The rig at `path`, or the embedded paper rig.
@@ -52,7 +69,7 @@ pub fn load_rig(path: Option<&Path>) -> Result<Rig, CliError> {
     };
     let text = read_text(path)?;
     jumbo::rig::from_ron(&text, &path.display().to_string()).map_err(|e| match e {
-        RigLoadError::Syntax(r) => CliError::ron(&r, &text),
+        RigLoadError::Syntax(r) | RigLoadError::OutOfRange(r) => CliError::ron(&r, &text),
         other => CliError::input(other),
     })
 }

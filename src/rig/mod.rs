@@ -3,10 +3,12 @@
 //!
 //! [`mod@file`] is the RON schema (millimetres and degrees, `deny_unknown_fields`); [`model`] is
 //! the validated internal model (millimetres and radians) the rest of the core uses;
-//! [`reading`] maps sensor readings to D-H joint variables and back.
+//! [`reading`] maps sensor readings to D-H joint variables and back; [`planning_check`]
+//! holds the planning section's limits.
 
 pub mod file;
 pub mod model;
+pub mod planning_check;
 pub mod reading;
 
 pub use model::{Boom, JOINTS, Joint, JointKind, JointVector, Rig, RigError, Side};
@@ -23,6 +25,9 @@ pub enum RigLoadError {
     /// The text is not valid RON for the rig schema.
     #[error(transparent)]
     Syntax(#[from] RonError),
+    /// The text parsed but a value in it is out of range; the error points at the field.
+    #[error(transparent)]
+    OutOfRange(RonError),
     /// The text parsed but describes an impossible rig.
     #[error("{source_name}: {error}")]
     Invalid {
@@ -36,9 +41,19 @@ pub enum RigLoadError {
 /// Parses and validates a rig from RON text named `source_name`.
 pub fn from_ron(text: &str, source_name: &str) -> Result<Rig, RigLoadError> {
     let raw: file::RigFile = crate::ron_text::parse(text, source_name)?;
-    Rig::from_file(&raw).map_err(|error| RigLoadError::Invalid {
-        source_name: source_name.to_string(),
-        error,
+    Rig::from_file(&raw).map_err(|error| {
+        if let RigError::OutOfRange { field, .. } = &error {
+            // The field's path is its first word: `planning.stow_deg (left boom theta1)`.
+            let path: Vec<&str> = field.split(' ').next().unwrap_or("").split('.').collect();
+            if let Some(pos) = crate::pattern::spans::locate_field(text, &path) {
+                let e = RonError::at(source_name, pos.line, pos.column, error.to_string());
+                return RigLoadError::OutOfRange(e);
+            }
+        }
+        RigLoadError::Invalid {
+            source_name: source_name.to_string(),
+            error,
+        }
     })
 }
 

@@ -256,6 +256,16 @@ pub enum RigError {
     /// A planning constant is impossible.
     #[error("planning: {0}")]
     Planning(String),
+    /// A value lies outside what the field allows.
+    #[error("{field}: {value} is out of range; allowed: {allowed}")]
+    OutOfRange {
+        /// The field, as the file spells its path (`planning.ik_margin_deg`).
+        field: String,
+        /// The value given.
+        value: String,
+        /// What the field allows.
+        allowed: String,
+    },
 }
 
 impl Rig {
@@ -269,11 +279,14 @@ impl Rig {
         planning.depth.validate().map_err(|e| bad(&e))?;
         planning.timing.validate().map_err(|e| bad(&e))?;
         planning.clearance.validate().map_err(|e| bad(&e))?;
+        let left = boom_from_file(Side::Left, &file.left)?;
+        let right = boom_from_file(Side::Right, &file.right)?;
+        super::planning_check::validate(&planning, &left, &right)?;
         Ok(Rig {
             id: file.id.clone(),
             carriage_height: file.carriage_height_mm,
-            left: boom_from_file(Side::Left, &file.left)?,
-            right: boom_from_file(Side::Right, &file.right)?,
+            left,
+            right,
             planning,
         })
     }
