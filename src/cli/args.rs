@@ -49,3 +49,19 @@ pub fn non_negative(text: &str) -> Result<f64, String> {
         Err(format!("'{text}' must not be negative"))
     }
 }
+
+/// Largest carriage roll `--roll` accepts, degrees either way: a carriage rolled further
+/// than this is not standing on its tracks.
+pub const MAX_ROLL_DEG: f64 = 45.0;
+
+/// Parses a carriage roll in degrees, in [−[`MAX_ROLL_DEG`], [`MAX_ROLL_DEG`]].
+pub fn roll_deg(text: &str) -> Result<f64, String> {
+    let v = finite(text)?;
+    if v.abs() <= MAX_ROLL_DEG {
+        Ok(v)
+    } else {
+        Err(format!(
+            "roll {v} deg is out of range; allowed: [-{MAX_ROLL_DEG}, {MAX_ROLL_DEG}] deg"
+        ))
+    }
+}

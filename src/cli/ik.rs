@@ -16,6 +16,7 @@ use super::args;
 use super::error::CliError;
 use super::inputs::{load_rig, read_text};
 use super::out::outln;
+use jumbo::rig::planning_check::margin;
 
 /// Which boom.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -38,11 +39,12 @@ pub struct IkArgs {
     /// Rig description (RON). Default: the paper's rig.
     #[arg(long, value_name = "FILE")]
     pub rig: Option<PathBuf>,
-    /// Margin kept from every revolute joint limit, degrees.
-    #[arg(long, value_name = "DEG", default_value_t = 0.0, value_parser = args::non_negative)]
+    /// Margin kept from every revolute joint limit, degrees (0 to below half the narrowest
+    /// revolute range).
+    #[arg(long, value_name = "DEG", default_value_t = 0.0, allow_hyphen_values = true, value_parser = args::finite)]
     pub margin_deg: f64,
-    /// Margin kept from the feed's limits, mm.
-    #[arg(long, value_name = "MM", default_value_t = 0.0, value_parser = args::non_negative)]
+    /// Margin kept from the feed's limits, mm (0 to below half the feed's range).
+    #[arg(long, value_name = "MM", default_value_t = 0.0, allow_hyphen_values = true, value_parser = args::finite)]
     pub margin_mm: f64,
     /// Print one JSON object instead of the table.
     #[arg(long)]
@@ -136,6 +138,9 @@ pub fn run(a: &IkArgs) -> Result<(), CliError> {
         BoomArg::Right => Side::Right,
     };
     let boom = rig.boom(side);
+    let booms = [boom, boom];
+    margin("--margin-deg", a.margin_deg, "deg", booms, true).map_err(CliError::input)?;
+    margin("--margin-mm", a.margin_mm, "mm", booms, false).map_err(CliError::input)?;
     let name = a.targets.display().to_string();
     let targets = parse_targets(&read_text(&a.targets)?, &name)?;
     let opts = IkOptions {

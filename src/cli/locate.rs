@@ -49,8 +49,9 @@ pub struct LocateArgs {
     /// Single-boom methods: the assumed θ about the laser, degrees.
     #[arg(long, value_name = "DEG", allow_hyphen_values = true, value_parser = args::finite, conflicts_with = "roll")]
     pub assume_theta: Option<f64>,
-    /// Single-boom methods: derive θ from this measured carriage roll, degrees.
-    #[arg(long, value_name = "DEG", allow_hyphen_values = true, value_parser = args::finite)]
+    /// Single-boom methods: derive θ from this measured carriage roll, degrees (at most
+    /// 45 either way).
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true, value_parser = args::roll_deg)]
     pub roll: Option<f64>,
     /// Fused method: expected axis misalignment, degrees.
     #[arg(long, value_name = "DEG", default_value_t = 0.1, value_parser = args::positive)]

@@ -51,6 +51,10 @@ enum Command {
     /// Draw a pattern's face as SVG.
     Render(render::RenderArgs),
     /// What-if: Monte Carlo of positioning and hole error over muck, tilt and sensor noise.
+    #[command(
+        mut_arg("left", |a| a.requires("right")),
+        mut_arg("right", |a| a.requires("left"))
+    )]
     Whatif(Box<whatif_args::WhatifArgs>),
 }
 

@@ -5,6 +5,7 @@ use std::path::PathBuf;
 
 use clap::Args;
 use jumbo::face::Face;
+use jumbo::reach::map::{MAX_REACH_CELLS, grid_cells_bound};
 use jumbo::reach::{DirectionPolicy, ReachOptions, reach_map};
 use jumbo::render::{SvgOptions, reach_scene, to_svg};
 use jumbo::rig::Side;
@@ -65,6 +66,16 @@ pub fn run(a: &ReachArgs) -> Result<(), CliError> {
         located.left_ahead_mm,
     );
     let site = &loaded.site;
+    let cells = grid_cells_bound(&site.profile, a.step);
+    if cells > MAX_REACH_CELLS as f64 {
+        return Err(CliError::input(format!(
+            "--step {} mm: the grid over the {:.0} x {:.0} mm profile would have {cells:.0} cells; \
+             at most {MAX_REACH_CELLS} (MAX_REACH_CELLS) are allowed",
+            a.step,
+            site.profile.width(),
+            site.profile.height()
+        )));
+    }
     let face = Face::through_lasers(site.laser_left, site.laser_right, left_ahead);
     let opts = ReachOptions {
         step_mm: a.step,

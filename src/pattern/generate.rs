@@ -14,6 +14,7 @@ use super::holmberg as rule;
 use super::layout::{Collars, Layout, Planned};
 use super::model::{DirectionFile, HoleFile, HoleKind, PatternFile};
 use crate::site::Profile;
+use nalgebra::Vector2;
 
 /// Which cut opens the round.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -104,6 +105,31 @@ pub enum GenerateError {
     /// A parameter is not usable.
     #[error("{0}")]
     Parameter(String),
+    /// The face is too small for the cut and the rig's collar room: a hole the method
+    /// places falls outside the profile.
+    #[error(
+        "the profile ({width_mm:.0} x {height_mm:.0} mm) is too small for this cut and rig: hole \"{hole}\" would be collared at ({x_mm:.1}, {y_mm:.1}) mm, outside it"
+    )]
+    FaceTooSmall {
+        /// Profile width, mm.
+        width_mm: f64,
+        /// Profile height, mm.
+        height_mm: f64,
+        /// The first hole outside.
+        hole: String,
+        /// Its collar X_G, mm.
+        x_mm: f64,
+        /// Its collar Y_G, mm.
+        y_mm: f64,
+    },
+    /// The method would place more holes than [`MAX_GENERATED_HOLES`].
+    #[error(
+        "the round would have {count} holes; at most {MAX_GENERATED_HOLES} (MAX_GENERATED_HOLES) are generated"
+    )]
+    TooManyHoles {
+        /// How many the method placed.
+        count: usize,
+    },
     /// The relief holes cannot pull the round asked for.
     #[error(
         "{count} relief hole(s) of {relief_mm} mm (equivalent {equiv_mm:.0} mm) pull at most {max_round_mm:.0} mm; the round of {round_mm:.0} mm needs more or larger relief holes"
@@ -227,6 +253,12 @@ impl Design {
     }
 }
 
+/// Widest and tallest profile the generator accepts, mm (20 m).
+pub const MAX_PROFILE_MM: f64 = 20_000.0;
+
+/// Most holes the generator writes into one round.
+pub const MAX_GENERATED_HOLES: usize = 2_000;
+
 /// Generates a pattern file and the design numbers behind it.
 pub fn generate(
     params: &GenerateParams,
@@ -278,6 +310,11 @@ pub fn generate(
     };
     layout.stoping_rings();
     layout.stoping_rows_below_cut();
+    if layout.holes.len() > MAX_GENERATED_HOLES {
+        return Err(GenerateError::TooManyHoles {
+            count: layout.holes.len(),
+        });
+    }
     let design = Design {
         depth_mm,
         deviation_mm: rule::deviation_mm(depth_mm),
@@ -304,12 +341,31 @@ pub fn generate(
         round_mm: round_to(params.round_mm, 1.0),
         holes: number(layout.holes),
     };
+    if let Some(h) = file.holes.iter().find(|h| {
+        !params
+            .profile
+            .contains(Vector2::new(h.collar_mm.0, h.collar_mm.1))
+    }) {
+        return Err(GenerateError::FaceTooSmall {
+            width_mm: params.profile.width(),
+            height_mm: params.profile.height(),
+            hole: h.id.clone(),
+            x_mm: h.collar_mm.0,
+            y_mm: h.collar_mm.1,
+        });
+    }
     Ok((file, design))
 }
 
 fn check_params(p: &GenerateParams) -> Result<(), GenerateError> {
     let bad = |m: String| Err(GenerateError::Parameter(m));
     p.profile.validate().map_err(GenerateError::Parameter)?;
+    let (width_mm, height_mm) = (p.profile.width(), p.profile.height());
+    if width_mm > MAX_PROFILE_MM || height_mm > MAX_PROFILE_MM {
+        return bad(format!(
+            "profile {width_mm} x {height_mm} mm is out of range; allowed: width and height at most {MAX_PROFILE_MM} mm (MAX_PROFILE_MM)"
+        ));
+    }
     if !(p.bit_mm.is_finite() && (20.0..=89.0).contains(&p.bit_mm)) {
         return bad(format!(
             "bit diameter must be 20-89 mm (face-drilling bits), got {}",

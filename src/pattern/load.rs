@@ -47,13 +47,31 @@ impl Checked {
     }
 }
 
-/// Parses pattern text named `source_name` (syntax and schema errors point at the text).
+/// Most holes a pattern may have (checking spacing compares every pair of holes).
+pub const MAX_PATTERN_HOLES: usize = 2_000;
+
+/// Parses pattern text named `source_name` (syntax and schema errors point at the text, as
+/// does a hole list longer than [`MAX_PATTERN_HOLES`]).
 pub fn parse(text: &str, source_name: &str) -> Result<ParsedPattern, RonError> {
     let file: PatternFile = crate::ron_text::parse(text, source_name)?;
-    Ok(ParsedPattern {
-        file,
-        source: map_source(text),
-    })
+    let source = map_source(text);
+    if file.holes.len() > MAX_PATTERN_HOLES {
+        let at = source
+            .fields
+            .iter()
+            .find(|(n, _)| n == "holes")
+            .map_or(source.start, |(_, p)| *p);
+        return Err(RonError::at(
+            source_name,
+            at.line,
+            at.column,
+            format!(
+                "holes: {} holes is out of range; allowed: at most {MAX_PATTERN_HOLES} (MAX_PATTERN_HOLES)",
+                file.holes.len()
+            ),
+        ));
+    }
+    Ok(ParsedPattern { file, source })
 }
 
 /// Resolves and validates a pattern file.

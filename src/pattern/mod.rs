@@ -23,8 +23,11 @@ pub mod validate;
 
 pub use feed_room::{FeedRoom, FeedStation};
 pub use finding::{Finding, Severity};
-pub use generate::{CollarRule, CutKind, Design, GenerateError, GenerateParams, generate};
-pub use load::{Checked, ParsedPattern, check, located, parse, to_ron};
+pub use generate::{
+    CollarRule, CutKind, Design, GenerateError, GenerateParams, MAX_GENERATED_HOLES,
+    MAX_PROFILE_MM, generate,
+};
+pub use load::{Checked, MAX_PATTERN_HOLES, ParsedPattern, check, located, parse, to_ron};
 pub use model::{DirectionFile, HoleFile, HoleKind, PatternFile};
 pub use resolve::{Hole, Pattern, resolve};
 pub use site_profile::{PROFILE_TOLERANCE_MM, ProfileMismatch, check_site_profile};

@@ -85,6 +85,17 @@ fn reaches(c: &ReachCell, side: Side) -> bool {
     }
 }
 
+/// Most grid cells a reach map may solve (each is an IK solve per boom); a finer `step_mm`
+/// over the profile's bounding box is refused by the binary before any solve.
+pub const MAX_REACH_CELLS: usize = 1_000_000;
+
+/// How many cells the grid over `profile`'s bounding box has at `step_mm` (an upper bound on
+/// [`grid`]'s length), as a float so that a tiny step cannot overflow.
+pub fn grid_cells_bound(profile: &Profile, step_mm: f64) -> f64 {
+    let step = step_mm.max(1.0);
+    (profile.width() / step).ceil() * (profile.height() / step).ceil()
+}
+
 /// Grid points inside `profile`, `step` apart, offset half a step from the floor and walls.
 pub fn grid(profile: &Profile, step: f64) -> Vec<Vector2<f64>> {
     let half = profile.width() / 2.0;

@@ -51,7 +51,10 @@ fn narrowest(booms: [&Boom; 2], revolute: bool) -> Option<(f64, String)> {
         .min_by(|a, b| a.0.total_cmp(&b.0))
 }
 
-fn margin(
+/// Checks a joint-limit margin named `field` (in `unit`: degrees for the revolute joints,
+/// mm for the prismatic ones): finite, ≥ 0 and below half of the narrowest such range of
+/// `booms`, so that the shrunk ranges keep room to move.
+pub fn margin(
     field: &str,
     value: f64,
     unit: &str,
