@@ -14,7 +14,8 @@ pub struct Bounds {
 
 impl Bounds {
     /// `boom`'s ranges shrunk by `margin_rad` (revolute) and `margin_mm` (prismatic); a
-    /// margin is capped at 49 % of its range so that a bound never inverts.
+    /// margin is capped at 49 % of its range so that a bound never inverts, and a NaN margin
+    /// counts as none (the loaders refuse one; this keeps a library caller from a panic).
     pub fn new(boom: &Boom, margin_rad: f64, margin_mm: f64) -> Bounds {
         let mut lo = [0.0; JOINTS];
         let mut hi = [0.0; JOINTS];
@@ -24,7 +25,11 @@ impl Bounds {
             } else {
                 margin_mm
             };
-            let m = m.clamp(0.0, 0.49 * j.span());
+            let m = if m.is_nan() {
+                0.0
+            } else {
+                m.clamp(0.0, 0.49 * j.span())
+            };
             lo[i] = j.min + m;
             hi[i] = j.max - m;
         }
@@ -83,6 +88,16 @@ mod tests {
         assert!((radical_inverse(1, 2) - 0.5).abs() < 1e-15);
         assert!((radical_inverse(5, 3) - (2.0 / 3.0 + 1.0 / 9.0)).abs() < 1e-15);
         assert_ne!(pts[0], pts[1]);
+    }
+
+    #[test]
+    fn nan_margin_counts_as_none_and_clamp_does_not_panic() {
+        let rig = crate::rig::paper_rig();
+        let b = Bounds::new(&rig.left, f64::NAN, f64::NAN);
+        for (i, j) in rig.left.joints.iter().enumerate() {
+            assert_eq!((b.lo[i], b.hi[i]), (j.min, j.max));
+        }
+        assert_eq!(b.clamp(&rig.left.reference()), rig.left.reference());
     }
 
     #[test]
