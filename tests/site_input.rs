@@ -68,7 +68,7 @@ fn a_profile_smaller_than_the_carriage_or_larger_than_any_drift_is_refused() {
             (-1580.0, 1840.0),
             "Rect(width_mm: 1000000.0, height_mm: 5000.0)",
         ),
-        &["profile", "at most 30000 mm"],
+        &["profile", "at most 20000 mm"],
     );
 }
 

@@ -13,6 +13,8 @@ use super::feed_room::FeedRoom;
 use super::holmberg as rule;
 use super::layout::{Collars, Layout, Planned};
 use super::model::{DirectionFile, HoleFile, HoleKind, PatternFile};
+/// Widest and tallest profile the generator accepts, mm: the site's own cap.
+pub use crate::site::MAX_PROFILE_MM;
 use crate::site::Profile;
 use nalgebra::Vector2;
 
@@ -252,9 +254,6 @@ impl Design {
         ]
     }
 }
-
-/// Widest and tallest profile the generator accepts, mm (20 m).
-pub const MAX_PROFILE_MM: f64 = 20_000.0;
 
 /// Most holes the generator writes into one round.
 pub const MAX_GENERATED_HOLES: usize = 2_000;

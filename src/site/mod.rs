@@ -13,8 +13,8 @@ use serde::{Deserialize, Serialize};
 use crate::rig::Side;
 use crate::ron_text::RonError;
 
-/// The largest profile width or height a site may give, mm.
-pub const MAX_PROFILE_MM: f64 = 30_000.0;
+/// The largest profile width or height a site (or a generated pattern) may give, mm.
+pub const MAX_PROFILE_MM: f64 = 20_000.0;
 
 /// The paper site's RON text, embedded as the default.
 pub const PAPER_SITE_RON: &str = include_str!("../../examples/paper/site.ron");
