@@ -664,3 +664,20 @@ fn a_plan_past_the_hole_cap_is_refused_by_its_size() {
     });
     refused(&big, &["more than the 2000 check verifies"]);
 }
+
+/// Joints moved inside their ranges no longer put the bit on the collar.
+#[test]
+fn joints_that_miss_the_collar_are_refused_by_forward_kinematics() {
+    let id = default_plan().1.holes[5].id.clone();
+    refused(
+        &mutated(|p| {
+            p.holes[5].joints[0] += 0.3;
+            let boom = jumbo::rig::paper_rig();
+            let boom = boom.boom(p.holes[5].boom);
+            let q: [f64; 6] =
+                std::array::from_fn(|i| boom.joints[i].from_user(p.holes[5].joints[i]));
+            p.holes[5].readings = boom.readings_from_joints(&q);
+        }),
+        &[&format!("hole {id}: forward kinematics puts the bit")],
+    );
+}

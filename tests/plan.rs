@@ -267,8 +267,13 @@ fn check_rejects_a_boom_that_waits_where_the_other_boom_then_works() {
     assert!(!err.contains(&drilled), "{err}");
 }
 
+/// Writes `plan` with its holes listed in the order they start (as a consistent edit would
+/// keep them), and expects `check` to fail naming `want`.
 fn check_fails_with(dir: &tempfile::TempDir, plan: &PlanFile, want: &str) -> String {
-    let path = write_plan(dir, "bad.ron", plan);
+    let mut plan = plan.clone();
+    plan.holes
+        .sort_by(|a, b| a.start_s.total_cmp(&b.start_s).then(a.boom.cmp(&b.boom)));
+    let path = write_plan(dir, "bad.ron", &plan);
     let out = jumbo(&["check", &path]);
     assert_eq!(out.status.code(), Some(1), "check should fail");
     let err = String::from_utf8_lossy(&out.stderr).to_string();
@@ -300,7 +305,7 @@ fn check_rejects_a_collar_moved_50_mm() {
     check_fails_with(
         &dir,
         &plan,
-        &format!("hole {id}: forward kinematics puts the bit 50.00 mm from the collar"),
+        &format!("hole {id}: collar is 50.00 mm from where the design line meets the face"),
     );
 }
 
