@@ -143,3 +143,52 @@ fn a_survey_with_negative_muck_is_refused_at_its_line() {
         assert!(err.contains(want) && err.contains("obs.ron:15:"), "{err}");
     }
 }
+
+/// A rig whose boom base sits light-years off, and a θ no boom can turn, are bad input.
+#[test]
+fn a_boom_base_offset_beyond_any_rig_and_a_theta_past_a_turn_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let rig = std::fs::read_to_string("examples/paper/rig.ron").unwrap();
+    let at = rig.find("base_offset_mm: (").unwrap() + "base_offset_mm: (".len();
+    let end = at + rig[at..].find(',').unwrap();
+    let bad = format!("{}-9.2e18{}", &rig[..at], &rig[end..]);
+    let path = dir.path().join("rig.ron");
+    std::fs::write(&path, bad).unwrap();
+    let out = Command::cargo_bin("jumbo")
+        .unwrap()
+        .args(["locate", "--rig", path.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("base_offset_mm.x") && err.contains("within ±10000 mm"),
+        "{err}"
+    );
+    for theta in ["1e308", "180.01"] {
+        let out = Command::cargo_bin("jumbo")
+            .unwrap()
+            .args(["locate", "--method", "single-left", "--assume-theta", theta])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{theta}: {err}");
+        assert!(err.contains("allowed: [-180, 180] deg"), "{err}");
+    }
+    let out = Command::cargo_bin("jumbo")
+        .unwrap()
+        .args([
+            "locate",
+            "--method",
+            "single-left",
+            "--assume-theta",
+            "-180",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}

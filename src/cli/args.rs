@@ -50,6 +50,18 @@ pub fn non_negative(text: &str) -> Result<f64, String> {
     }
 }
 
+/// Parses an angle about the laser in degrees, within ±180°.
+pub fn theta_deg(text: &str) -> Result<f64, String> {
+    let v = finite(text)?;
+    if v.abs() <= 180.0 {
+        Ok(v)
+    } else {
+        Err(format!(
+            "θ {v} deg is out of range; allowed: [-180, 180] deg"
+        ))
+    }
+}
+
 /// Largest carriage roll `--roll` accepts, degrees either way: a carriage rolled further
 /// than this is not standing on its tracks.
 pub const MAX_ROLL_DEG: f64 = 45.0;

@@ -47,7 +47,7 @@ pub struct LocateArgs {
     #[arg(long, value_enum, default_value_t = RootArg::Agreement)]
     pub root: RootArg,
     /// Single-boom methods: the assumed θ about the laser, degrees.
-    #[arg(long, value_name = "DEG", allow_hyphen_values = true, value_parser = args::finite, conflicts_with = "roll")]
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true, value_parser = args::theta_deg, conflicts_with = "roll")]
     pub assume_theta: Option<f64>,
     /// Single-boom methods: derive θ from this measured carriage roll, degrees (at most
     /// 45 either way).

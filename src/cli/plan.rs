@@ -175,10 +175,17 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
     if a.allow_incomplete {
         return Ok(());
     }
+    let why = if lost.is_empty() {
+        "the pattern has no cut or relief hole".to_string()
+    } else {
+        format!(
+            "{} cut/relief holes cannot be drilled ({})",
+            lost.len(),
+            lost.join(", ")
+        )
+    };
     Err(CliError::NotBlastable(format!(
-        "the round cannot be blasted: {} cut/relief holes cannot be drilled ({}); no plan written (--allow-incomplete writes it, marked not blastable)",
-        lost.len(),
-        lost.join(", ")
+        "the round cannot be blasted: {why}; no plan written (--allow-incomplete writes it, marked not blastable)"
     )))
 }
 
@@ -250,6 +257,8 @@ fn print_report(planned: &Planned, a: &PlanArgs, written: bool) {
     );
     if p.blastable {
         outln!("  verdict: blastable (every cut and relief hole is planned)");
+    } else if lost_holes(p).is_empty() {
+        outln!("  verdict: NOT BLASTABLE: the pattern has no cut or relief hole");
     } else {
         outln!(
             "  verdict: NOT BLASTABLE: cut/relief holes that cannot be drilled: {}",

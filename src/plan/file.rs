@@ -26,8 +26,8 @@ pub struct PlanFile {
     pub pattern: String,
     /// The positioning method that located the carriage.
     pub method: String,
-    /// Whether the round can be blasted as planned: every cut and relief hole of the pattern
-    /// is planned. A plan that is not blastable is only written with `--allow-incomplete`,
+    /// Whether the round can be blasted as planned: the pattern has a cut, and every cut and
+    /// relief hole of it is planned. A plan that is not blastable is only written with `--allow-incomplete`,
     /// and `check` refuses it unless told the same.
     pub blastable: bool,
     /// T_C^G, the carriage in the face frame, row-major 4×4, mm.

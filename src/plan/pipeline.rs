@@ -518,7 +518,9 @@ fn plan_file(parts: &FileParts, mut warnings: Vec<Warning>) -> PlanFile {
             reason: u.reasons.join("; "),
         })
         .collect();
-    let blastable = !unreachable.iter().any(|u| u.kind.is_cut_family());
+    // A round is blastable when it has a cut and every cut and relief hole is planned.
+    let blastable = holes.iter().any(|h| h.kind.is_cut_family())
+        && !unreachable.iter().any(|u| u.kind.is_cut_family());
     let others: Vec<&str> = unreachable
         .iter()
         .filter(|u| !u.kind.is_cut_family())

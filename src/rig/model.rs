@@ -222,6 +222,18 @@ pub enum RigError {
         /// The value given.
         value: f64,
     },
+    /// A length of the rig's geometry beyond any rig's size.
+    #[error("{side} boom, {field}: {value} mm is out of range; allowed: within ±{limit} mm")]
+    TooLarge {
+        /// The boom.
+        side: Side,
+        /// Which field.
+        field: String,
+        /// The value given.
+        value: f64,
+        /// The largest magnitude allowed, mm.
+        limit: f64,
+    },
     /// A joint range has min ≥ max.
     #[error("{side} boom, joint {joint}: range ({min}, {max}) is empty (min must be below max)")]
     EmptyRange {
@@ -312,6 +324,25 @@ fn finite(side: Side, field: &str, value: f64) -> Result<f64, RigError> {
     }
 }
 
+/// The farthest a boom's base or laser target may sit from its reference, mm: a rig is a
+/// few metres across.
+pub const MAX_OFFSET_MM: f64 = 10_000.0;
+
+/// `value` if it is finite and within ±[`MAX_OFFSET_MM`].
+fn offset(side: Side, field: &str, value: f64) -> Result<f64, RigError> {
+    let v = finite(side, field, value)?;
+    if v.abs() <= MAX_OFFSET_MM {
+        Ok(v)
+    } else {
+        Err(RigError::TooLarge {
+            side,
+            field: field.to_string(),
+            value: v,
+            limit: MAX_OFFSET_MM,
+        })
+    }
+}
+
 fn boom_from_file(side: Side, file: &BoomFile) -> Result<Boom, RigError> {
     if file.joints.len() != JOINTS {
         return Err(RigError::JointCount {
@@ -321,14 +352,14 @@ fn boom_from_file(side: Side, file: &BoomFile) -> Result<Boom, RigError> {
     }
     let (bx, by, bz) = file.base_offset_mm;
     let base = Vector3::new(
-        finite(side, "base_offset_mm.x", bx)?,
-        finite(side, "base_offset_mm.y", by)?,
-        finite(side, "base_offset_mm.z", bz)?,
+        offset(side, "base_offset_mm.x", bx)?,
+        offset(side, "base_offset_mm.y", by)?,
+        offset(side, "base_offset_mm.z", bz)?,
     );
     let (tx, ty) = file.laser_target_mm;
     let target = Vector2::new(
-        finite(side, "laser_target_mm.x", tx)?,
-        finite(side, "laser_target_mm.y", ty)?,
+        offset(side, "laser_target_mm.x", tx)?,
+        offset(side, "laser_target_mm.y", ty)?,
     );
     let mut joints = Vec::with_capacity(JOINTS);
     for j in &file.joints {
