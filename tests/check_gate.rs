@@ -35,6 +35,33 @@ fn default_plan() -> &'static (String, PlanFile) {
     })
 }
 
+/// The V cut from the paper's pose, written with `--allow-incomplete` (not blastable),
+/// planned once for all tests: (its text, its parsed form).
+fn v_plan() -> &'static (String, PlanFile) {
+    static PLAN: OnceLock<(String, PlanFile)> = OnceLock::new();
+    PLAN.get_or_init(|| {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("v.ron");
+        let out = jumbo(&[
+            "plan",
+            "--pattern",
+            "patterns/paper-roadway-v.ron",
+            "-o",
+            path.to_str().unwrap(),
+            "--allow-incomplete",
+        ]);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let text = std::fs::read_to_string(&path).unwrap();
+        let plan = jumbo::ron_text::parse(&text, "v.ron").unwrap();
+        (text, plan)
+    })
+}
+
 /// `jumbo check` on `text` (extra `args` after the path): (exit code, stdout, stderr).
 fn check_text(text: &str, args: &[&str]) -> (i32, String, String) {
     let dir = tempfile::tempdir().unwrap();
@@ -445,19 +472,7 @@ fn a_round_that_cannot_be_blasted_exits_3_and_is_written_only_when_allowed() {
 /// lost hole without its reason.
 #[test]
 fn a_plan_that_hides_a_lost_hole_is_refused() {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("v.ron");
-    let out = jumbo(&[
-        "plan",
-        "--pattern",
-        "patterns/paper-roadway-v.ron",
-        "-o",
-        path.to_str().unwrap(),
-        "--allow-incomplete",
-    ]);
-    assert_eq!(out.status.code(), Some(0));
-    let text = std::fs::read_to_string(&path).unwrap();
-    let plan: PlanFile = jumbo::ron_text::parse(&text, "v.ron").unwrap();
+    let plan = &v_plan().1;
     let lost = plan
         .summary
         .unreachable
@@ -493,20 +508,8 @@ fn a_plan_that_hides_a_lost_hole_is_refused() {
 /// pattern.
 #[test]
 fn the_design_and_profile_are_held_to_the_pattern_and_site_when_given() {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("v.ron");
     let v = "patterns/paper-roadway-v.ron";
-    let out = jumbo(&[
-        "plan",
-        "--pattern",
-        v,
-        "-o",
-        path.to_str().unwrap(),
-        "--allow-incomplete",
-    ]);
-    assert_eq!(out.status.code(), Some(0));
-    let text = std::fs::read_to_string(&path).unwrap();
-    let plan: PlanFile = jumbo::ron_text::parse(&text, "v.ron").unwrap();
+    let (text, plan) = v_plan();
     let (code, _, err) = check_text(
         &text,
         &[
@@ -672,10 +675,9 @@ fn joints_that_miss_the_collar_are_refused_by_forward_kinematics() {
     refused(
         &mutated(|p| {
             p.holes[5].joints[0] += 0.3;
-            let boom = jumbo::rig::paper_rig();
-            let boom = boom.boom(p.holes[5].boom);
-            let q: [f64; 6] =
-                std::array::from_fn(|i| boom.joints[i].from_user(p.holes[5].joints[i]));
+            let rig = jumbo::rig::paper_rig();
+            let boom = rig.boom(p.holes[5].boom);
+            let q = boom.joints_from_user(&p.holes[5].joints);
             p.holes[5].readings = boom.readings_from_joints(&q);
         }),
         &[&format!("hole {id}: forward kinematics puts the bit")],

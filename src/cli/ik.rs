@@ -117,7 +117,7 @@ fn solve_all(boom: &Boom, targets: &[Target], opts: &IkOptions) -> Vec<Row> {
             if out.solved {
                 let q = out.joints;
                 Row {
-                    joints: Some(std::array::from_fn(|i| boom.joints[i].to_user(q[i]))),
+                    joints: Some(boom.joints_to_user(&q)),
                     reason: None,
                 }
             } else {

@@ -87,6 +87,17 @@ impl Boom {
         Ok(q)
     }
 
+    /// The joint vector of D-H variables written in user units (θ deg, d mm), as plan files
+    /// and stow settings hold them.
+    pub fn joints_from_user(&self, user: &[f64; 6]) -> JointVector {
+        std::array::from_fn(|i| self.joints[i].from_user(user[i]))
+    }
+
+    /// `q` in user units (θ deg, d mm).
+    pub fn joints_to_user(&self, q: &JointVector) -> [f64; 6] {
+        std::array::from_fn(|i| self.joints[i].to_user(q[i]))
+    }
+
     /// Readings that the sensors would show at joint vector `q` (user units).
     pub fn readings_from_joints(&self, q: &JointVector) -> Readings {
         std::array::from_fn(|i| {

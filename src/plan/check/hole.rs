@@ -9,13 +9,7 @@ use crate::kinematics::Pose;
 use crate::plan::clearance::{ClearanceModel, PosedBoom};
 use crate::plan::file::PlannedHole;
 use crate::plan::settings::PlanningSettings;
-use crate::rig::{JointVector, Rig, Side};
-
-/// `user` joints (θ deg, d mm) in the kinematics' units.
-pub(crate) fn internal(rig: &Rig, side: Side, user: &[f64; 6]) -> JointVector {
-    let boom = rig.boom(side);
-    std::array::from_fn(|i| boom.joints[i].from_user(user[i]))
-}
+use crate::rig::Rig;
 
 /// Checks `h`, and returns its posed configuration with its rock/carriage distance, mm.
 pub(crate) fn check_hole(
@@ -28,7 +22,7 @@ pub(crate) fn check_hole(
 ) -> Option<(PosedBoom, f64)> {
     let id = h.id.as_str();
     let boom = rig.boom(h.boom);
-    let q = internal(rig, h.boom, &h.joints);
+    let q = boom.joints_from_user(&h.joints);
     let readings = boom.readings_from_joints(&q);
     if let Some(i) = (0..6).find(|&i| !((readings[i] - h.readings[i]).abs() <= 1e-6)) {
         out.hole(

@@ -106,7 +106,9 @@ fn run(plan: &PlanFile, rig: &Rig, tol: &CheckTolerances, out: &mut Failures) {
         .map(|h| hole::check_hole(h, rig, &pose, &model, tol, out))
         .collect();
     let parks: [_; 2] = std::array::from_fn(|k| {
-        let q = hole::internal(rig, Side::BOTH[k], &plan.park_joints[k]);
+        let q = rig
+            .boom(Side::BOTH[k])
+            .joints_from_user(&plan.park_joints[k]);
         match model.pose(Side::BOTH[k], &q) {
             Ok(p) => Some(p),
             Err(e) => {
@@ -118,6 +120,8 @@ fn run(plan: &PlanFile, rig: &Rig, tol: &CheckTolerances, out: &mut Failures) {
     depth::check_depth(plan, rig, tol, out);
     sequence::check_sequences(plan, rig, tol, out);
     let stands = sequence::standings(plan, &posed, &parks);
+    // The replay below sees these moments too, but it stops at a timeline out of order;
+    // this names two configurations that stand at the same time whatever the rest says.
     sequence::check_standing_pairs(&model, &stands, tol, out);
     summary::check_summary(plan, &model, &stands, tol, out);
     if plan.motion_law != MotionLaw::JointLinear || plan.clearance.motion_law != plan.motion_law {

@@ -3,7 +3,6 @@
 //! park no earlier than the last move allows, and every two configurations the booms
 //! stand at at the same moment (holes and parks alike) clear of each other.
 
-use super::hole::internal;
 use super::report::{CheckTolerances, Failures};
 use crate::plan::clearance::{ClearanceModel, PosedBoom};
 use crate::plan::file::{PlanFile, PlannedHole};
@@ -41,7 +40,7 @@ pub(crate) fn check_sequences(
         let boom = rig.boom(side);
         let mut mine: Vec<&PlannedHole> = plan.holes.iter().filter(|h| h.boom == side).collect();
         mine.sort_by_key(|h| h.order);
-        let park = internal(rig, side, &plan.park_joints[k]);
+        let park = boom.joints_from_user(&plan.park_joints[k]);
         let [leave, back] = plan.park_times_s[k];
         let (mut prev_q, mut prev_s, mut prev_name) = (park, leave, "park".to_string());
         for (n, h) in mine.iter().enumerate() {
@@ -51,7 +50,7 @@ pub(crate) fn check_sequences(
                     format!("{side} boom order {} where {n} was expected", h.order),
                 );
             }
-            let q = internal(rig, side, &h.joints);
+            let q = boom.joints_from_user(&h.joints);
             if let Ok(m) = timing.move_s(boom, &prev_q, &q)
                 && !(h.start_s >= prev_s + m - tol.time_at(h.start_s))
             {

@@ -3,12 +3,7 @@
 
 use super::super::file::{PlanFile, PlannedHole};
 use super::input::{BoomRound, Stay};
-use crate::rig::{JointVector, Rig, Side};
-
-fn internal(rig: &Rig, side: Side, user: &[f64; 6]) -> JointVector {
-    let boom = rig.boom(side);
-    std::array::from_fn(|i| boom.joints[i].from_user(user[i]))
-}
+use crate::rig::{Rig, Side};
 
 /// Both booms' rounds (left, right) as `plan` states them.
 pub fn rounds_from_plan(plan: &PlanFile, rig: &Rig) -> [BoomRound; 2] {
@@ -18,14 +13,14 @@ pub fn rounds_from_plan(plan: &PlanFile, rig: &Rig) -> [BoomRound; 2] {
         mine.sort_by_key(|h| h.order);
         let [leave_park_s, back_at_park_s] = plan.park_times_s[k];
         BoomRound {
-            park: internal(rig, side, &plan.park_joints[k]),
+            park: rig.boom(side).joints_from_user(&plan.park_joints[k]),
             leave_park_s,
             back_at_park_s,
             stays: mine
                 .into_iter()
                 .map(|h| Stay {
                     hole: h.id.clone(),
-                    joints: internal(rig, side, &h.joints),
+                    joints: rig.boom(side).joints_from_user(&h.joints),
                     start_s: h.start_s,
                     end_s: h.end_s,
                     depart_s: h.depart_s,

@@ -16,10 +16,7 @@ use crate::site::paper_site;
 fn centre_holes(rig: &Rig) -> [JointVector; 2] {
     let r1 = [5.02, 100.551, 238.454, 80.958, 95.981, 2527.948];
     let c8 = [-5.524, 99.771, 71.903, 87.019, 79.534, 2531.774];
-    [(Side::Left, r1), (Side::Right, c8)].map(|(side, user)| {
-        let b = rig.boom(side);
-        std::array::from_fn(|i| b.joints[i].from_user(user[i]))
-    })
+    [(Side::Left, r1), (Side::Right, c8)].map(|(side, user)| rig.boom(side).joints_from_user(&user))
 }
 
 /// The paper's scene: the rig, the model of the dual-located pose and the face through

@@ -1,16 +1,21 @@
 //! The planning pipeline: located pose and pattern in, plan out.
 //!
-//! collars on the located face → depth compensation (Clarabel QP) → joint targets for every
-//! (hole, boom) → static clearance (rock, carriage) and boom-to-boom conflicts (parry3d) →
-//! assignment and sequencing (search around a Clarabel timing LP) → the safe timeline of the
-//! chosen orders → motion checks against rock and carriage → the plan file. Every stage's
-//! input problem is kept so that the binary can dump it for replay.
+//! collars on the located face → joint targets for every (hole, boom) → static clearance
+//! (rock, carriage) and boom-to-boom conflicts (parry3d) → depth compensation over the
+//! holes some boom can drill (Clarabel QP) → assignment and sequencing (search around a
+//! Clarabel timing LP) → the safe timeline of the chosen orders → motion checks against rock
+//! and carriage → the plan file (`record.rs`) → the replay of its whole round, whose
+//! clearance report by kind goes into the file. Every stage's input problem is kept so that
+//! the binary can dump it for replay.
 //!
 //! What is guaranteed: every drilling configuration clears rock and carriage; and at no
 //! moment — drilling, waiting at a hole, standing at park or moving between them — does one
 //! boom come closer to the other than the boom-to-boom margin (moves by certified sampling,
-//! see [`super::timeline`]). A move that comes too close to rock or carriage cannot be fixed
-//! by timing; it is reported in the plan's `motion_warnings`.
+//! see [`super::timeline`]), parks included; no move or park comes within the rock or
+//! carriage margin. When any of that fails, or the replay finds any clash, there is no plan
+//! ([`PlanError::Unsafe`]): the round cannot be drilled as planned.
+
+mod record;
 
 use std::time::Instant;
 
@@ -21,14 +26,10 @@ use super::collars::{PlacedHole, place};
 use super::depth::{
     DepthError, DepthInput, DepthOutcome, DepthPlan, DepthProblem, HoleInput, assemble, compensate,
 };
-use super::file::{
-    ConflictSummary, DepthRecord, DesignHole, FaceRecord, PLAN_SCHEMA, PlanFile, PlanSummary,
-    PlannedHole, Unplanned, Warning, pose_rows,
-};
-use super::motion_law::MotionLaw;
+use super::file::{PlanFile, Unplanned, Warning};
 use super::moves::motion_clashes;
 use super::pairs::{conflicts, static_clearance};
-use super::replay::{ClearanceReport, ReplayLimits, replay, rounds_from_plan};
+use super::replay::{ReplayLimits, replay, rounds_from_plan};
 use super::sequence::safe::TimelineProblem;
 use super::sequence::{
     BoomMoves, Conflict, HoleTimes, Instance, Schedule, ScheduleError, TimingError, solve,
@@ -42,6 +43,7 @@ use crate::kinematics::Pose;
 use crate::pattern::Pattern;
 use crate::rig::{JointVector, Rig, Side};
 use crate::site::Site;
+use record::{FileParts, plan_file};
 
 /// What a plan is made from.
 pub struct PlanRequest<'a> {
@@ -163,7 +165,7 @@ pub fn stow_joints(
         let boom = rig.boom(side);
         let k = usize::from(side == Side::Right);
         match &s.stow_deg {
-            Some(user) => std::array::from_fn(|i| boom.joints[i].from_user(user[k][i])),
+            Some(user) => boom.joints_from_user(&user[k]),
             None => alignment[k],
         }
     })
@@ -301,21 +303,24 @@ pub fn plan(req: &PlanRequest) -> Result<Planned, PlanError> {
         s.motion_step_mm,
     )?;
     times.motion_s = t.elapsed().as_secs_f64();
-    let mut warnings = req.warnings.clone();
-    warnings.extend(
-        clashes
-            .into_iter()
-            .map(|c| Warning::new("move-near-rock", c.text)),
-    );
+    // Timing cannot move a boom away from rock or carriage: such a move, or such a park, is
+    // a round that cannot be drilled as planned (the replay below would refuse it too).
+    if let Some(first) = clashes.first() {
+        return Err(PlanError::Unsafe(format!(
+            "{} moves come within the rock or carriage margin; first: {}",
+            clashes.len(),
+            first.text
+        )));
+    }
     for (k, side) in Side::BOTH.into_iter().enumerate() {
         let c = model.worst(&model.pose(side, &req.park[k])?, None);
         if !c.is_clear() {
-            warnings.push(Warning::new(
-                "park-near-rock",
-                format!("{side} boom at park: {c}"),
-            ));
+            return Err(PlanError::Unsafe(format!(
+                "the {side} boom's park is not clear of rock or carriage: {c}"
+            )));
         }
     }
+    let mut warnings = req.warnings.clone();
     if timeline.counts.park > 0 {
         warnings.push(Warning::new(
             "parks-not-apart",
@@ -438,178 +443,4 @@ fn instance(
         moves: [left, right],
         conflicts,
     })
-}
-
-/// What the plan file is assembled from.
-struct FileParts<'a> {
-    req: &'a PlanRequest<'a>,
-    face: &'a Face,
-    z_target_mm: f64,
-    flatness_mm: f64,
-    holes: &'a [PlacedHole],
-    length_mm: &'a [Option<f64>],
-    targets: &'a [[Target; 2]],
-    schedule: &'a Schedule,
-    timeline: &'a Timeline,
-}
-
-fn plan_file(parts: &FileParts, mut warnings: Vec<Warning>) -> PlanFile {
-    let FileParts {
-        req,
-        face,
-        z_target_mm,
-        flatness_mm,
-        holes,
-        length_mm,
-        targets,
-        schedule,
-        timeline,
-    } = *parts;
-    let user = |side: Side, q: &JointVector| -> [f64; 6] {
-        let boom = req.rig.boom(side);
-        std::array::from_fn(|i| boom.joints[i].to_user(q[i]))
-    };
-    let tl = &timeline.safe;
-    // (boom, hole, arrive, end of drilling, depart) of every scheduled hole.
-    let mut stays = Vec::new();
-    for (k, order) in timeline.orders.iter().enumerate() {
-        for (i, &h) in order.iter().enumerate() {
-            let arrive = tl.times[k][2 * i + 2];
-            let end = arrive + timeline.chains[k].drill_s[i];
-            stays.push((k, i, h, arrive, end, tl.times[k][2 * i + 3]));
-        }
-    }
-    let mut planned = Vec::with_capacity(stays.len());
-    let mut drilled = [0.0f64; 2];
-    let mut drilled_mm = [0.0f64; 2];
-    for &(k, i, h, arrive, end, depart) in &stays {
-        let side = Side::BOTH[k];
-        let (Ok(q), Some(length)) = (&targets[h][k], length_mm[h]) else {
-            continue;
-        };
-        drilled[k] += end - arrive;
-        drilled_mm[k] += length;
-        let hole = &holes[h];
-        planned.push(PlannedHole {
-            id: hole.id.clone(),
-            kind: hole.kind,
-            boom: side,
-            order: i,
-            joints: user(side, q),
-            readings: req.rig.boom(side).readings_from_joints(q),
-            collar_mm: hole.collar_in_face_mm.into(),
-            direction: hole.direction_in_face.into(),
-            length_mm: length,
-            start_s: arrive,
-            end_s: end,
-            depart_s: depart,
-        });
-    }
-    planned.sort_by(|a, b| a.start_s.total_cmp(&b.start_s).then(a.boom.cmp(&b.boom)));
-    let unreachable: Vec<Unplanned> = schedule
-        .unreachable
-        .iter()
-        .map(|u| Unplanned {
-            id: u.id.clone(),
-            kind: holes
-                .iter()
-                .find(|h| h.id == u.id)
-                .map_or(crate::pattern::HoleKind::Stoping, |h| h.kind),
-            reason: u.reasons.join("; "),
-        })
-        .collect();
-    // A round is blastable when it has a cut and every cut and relief hole is planned.
-    let blastable = holes.iter().any(|h| h.kind.is_cut_family())
-        && !unreachable.iter().any(|u| u.kind.is_cut_family());
-    let others: Vec<&str> = unreachable
-        .iter()
-        .filter(|u| !u.kind.is_cut_family())
-        .map(|u| u.id.as_str())
-        .collect();
-    if !others.is_empty() {
-        warnings.push(Warning::new(
-            "holes-unreachable",
-            format!(
-                "{} of the pattern's {} holes cannot be drilled from this pose: {}",
-                others.len(),
-                holes.len(),
-                others.join(", ")
-            ),
-        ));
-    }
-    let ms = tl.makespan_s;
-    let lb = schedule.lower_bound.best_s;
-    let park_s = |k: usize| {
-        let t = &tl.times[k];
-        if timeline.chains[k].holes() == 0 {
-            [0.0, 0.0]
-        } else {
-            [t[1], t[t.len() - 1]]
-        }
-    };
-    let c = &timeline.counts;
-    let depth_settings = &req.settings.depth;
-    let back_at_park_s = park_s(0)[1].max(park_s(1)[1]);
-    PlanFile {
-        schema: PLAN_SCHEMA,
-        rig_id: req.rig.id.clone(),
-        pattern: req.pattern.name.clone(),
-        method: req.method.to_string(),
-        blastable,
-        carriage_in_face: pose_rows(&req.carriage_in_face),
-        face: FaceRecord::from(face),
-        profile: req.site.profile,
-        depth: DepthRecord {
-            round_mm: req.pattern.round_mm,
-            z_target_mm,
-            cut_overdrill_mm: depth_settings.cut_overdrill_mm,
-            length_bounds_mm: depth_settings.length_bounds_mm(),
-        },
-        design: req
-            .pattern
-            .holes
-            .iter()
-            .map(|h| DesignHole {
-                id: h.id.clone(),
-                kind: h.kind,
-                collar_mm: h.collar_in_face_mm.into(),
-                direction: h.direction_in_face.into_inner().into(),
-                length_mm: h.length_mm,
-                bit_mm: h.bit_mm,
-            })
-            .collect(),
-        park_joints: [
-            user(Side::Left, &req.park[0]),
-            user(Side::Right, &req.park[1]),
-        ],
-        park_times_s: [park_s(0), park_s(1)],
-        holes: planned,
-        motion_law: MotionLaw::JointLinear,
-        clearance: ClearanceReport {
-            motion_law: MotionLaw::JointLinear,
-            step_mm: req.settings.motion_step_mm,
-            least: Vec::new(),
-            holes: Vec::new(),
-        },
-        warnings,
-        summary: PlanSummary {
-            makespan_s: ms,
-            round_s: back_at_park_s,
-            drilled_m: drilled_mm.map(|mm| mm / 1e3),
-            lower_bound_s: lb,
-            gap: if lb > 0.0 { (ms - lb) / lb } else { 0.0 },
-            drilling_apart_s: timeline.drilling_apart_s,
-            utilisation: drilled.map(|d| if ms > 0.0 { d / ms } else { 0.0 }),
-            conflicts_resolved: c.total(),
-            conflicts: ConflictSummary {
-                stay_stay: c.stay_stay,
-                park: c.park,
-                transit_stay: c.transit_stay,
-                transit_transit: c.transit_transit,
-                binding: tl.stats.binding,
-            },
-            flatness_mm,
-            unreachable,
-        },
-    }
 }
