@@ -4,18 +4,26 @@
 
 use assert_cmd::Command;
 
+/// Runs jumbo with `args`: its exit code and stderr.
+fn jumbo(args: &[&str]) -> (Option<i32>, String) {
+    let out = Command::cargo_bin("jumbo")
+        .unwrap()
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
 fn site_fails(site: &str, want: &[&str]) {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("site.ron");
     std::fs::write(&path, site).unwrap();
     for cmd in ["locate", "plan"] {
-        let out = Command::cargo_bin("jumbo")
-            .unwrap()
-            .args([cmd, "--site", path.to_str().unwrap()])
-            .output()
-            .unwrap();
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{cmd}: {err}");
+        let (code, err) = jumbo(&[cmd, "--site", path.to_str().unwrap()]);
+        assert_eq!(code, Some(2), "{cmd}: {err}");
         for w in want {
             assert!(err.contains(w), "{cmd}: wanted '{w}' in {err}");
         }
@@ -74,16 +82,8 @@ fn a_profile_smaller_than_the_carriage_or_larger_than_any_drift_is_refused() {
 
 #[test]
 fn the_paper_site_still_loads() {
-    let out = Command::cargo_bin("jumbo")
-        .unwrap()
-        .args(["locate", "--site", "examples/paper/site.ron"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let (code, err) = jumbo(&["locate", "--site", "examples/paper/site.ron"]);
+    assert_eq!(code, Some(0), "{err}");
 }
 
 /// A pattern the rig's rods cannot drill, or with no holes, is bad input.
@@ -106,13 +106,8 @@ fn a_round_or_a_hole_past_the_rod_limit_is_refused() {
         assert_ne!(edited, text, "{name}: the edit did not apply");
         let path = dir.path().join(format!("{name}.ron"));
         std::fs::write(&path, edited).unwrap();
-        let out = Command::cargo_bin("jumbo")
-            .unwrap()
-            .args(["plan", "--pattern", path.to_str().unwrap()])
-            .output()
-            .unwrap();
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{name}: {err}");
+        let (code, err) = jumbo(&["plan", "--pattern", path.to_str().unwrap()]);
+        assert_eq!(code, Some(2), "{name}: {err}");
         assert!(err.contains(want), "{name}: wanted '{want}' in {err}");
     }
 }
@@ -133,13 +128,8 @@ fn a_survey_with_negative_muck_is_refused_at_its_line() {
         assert_ne!(edited, text);
         let path = dir.path().join("obs.ron");
         std::fs::write(&path, edited).unwrap();
-        let out = Command::cargo_bin("jumbo")
-            .unwrap()
-            .args(["locate", "--obs", path.to_str().unwrap()])
-            .output()
-            .unwrap();
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{err}");
+        let (code, err) = jumbo(&["locate", "--obs", path.to_str().unwrap()]);
+        assert_eq!(code, Some(2), "{err}");
         assert!(err.contains(want) && err.contains("obs.ron:15:"), "{err}");
     }
 }
@@ -154,41 +144,23 @@ fn a_boom_base_offset_beyond_any_rig_and_a_theta_past_a_turn_are_refused() {
     let bad = format!("{}-9.2e18{}", &rig[..at], &rig[end..]);
     let path = dir.path().join("rig.ron");
     std::fs::write(&path, bad).unwrap();
-    let out = Command::cargo_bin("jumbo")
-        .unwrap()
-        .args(["locate", "--rig", path.to_str().unwrap()])
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{err}");
+    let (code, err) = jumbo(&["locate", "--rig", path.to_str().unwrap()]);
+    assert_eq!(code, Some(2), "{err}");
     assert!(
         err.contains("base_offset_mm.x") && err.contains("within ±10000 mm"),
         "{err}"
     );
     for theta in ["1e308", "180.01"] {
-        let out = Command::cargo_bin("jumbo")
-            .unwrap()
-            .args(["locate", "--method", "single-left", "--assume-theta", theta])
-            .output()
-            .unwrap();
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{theta}: {err}");
+        let (code, err) = jumbo(&["locate", "--method", "single-left", "--assume-theta", theta]);
+        assert_eq!(code, Some(2), "{theta}: {err}");
         assert!(err.contains("allowed: [-180, 180] deg"), "{err}");
     }
-    let out = Command::cargo_bin("jumbo")
-        .unwrap()
-        .args([
-            "locate",
-            "--method",
-            "single-left",
-            "--assume-theta",
-            "-180",
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let (code, err) = jumbo(&[
+        "locate",
+        "--method",
+        "single-left",
+        "--assume-theta",
+        "-180",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
 }
