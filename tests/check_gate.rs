@@ -511,7 +511,7 @@ fn the_design_and_profile_are_held_to_the_pattern_and_site_when_given() {
     let v = "patterns/paper-roadway-v.ron";
     let (text, plan) = v_plan();
     let (code, _, err) = check_text(
-        &text,
+        text,
         &[
             "--allow-incomplete",
             "--pattern",
