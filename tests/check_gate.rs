@@ -223,9 +223,15 @@ fn a_hole_drilled_twice_deleted_renamed_or_also_lost_is_refused() {
             "hole {id}: is both planned and listed as unreachable"
         )],
     );
+    // Another kind than the hole's own, whichever that is.
+    let (kind, word) = if plan.holes[1].kind == HoleKind::Lifter {
+        (HoleKind::Stoping, "stoping")
+    } else {
+        (HoleKind::Lifter, "lifter")
+    };
     refused(
-        &mutated(|p| p.holes[1].kind = HoleKind::Lifter),
-        &[&format!("hole {id}: is planned as lifter")],
+        &mutated(|p| p.holes[1].kind = kind),
+        &[&format!("hole {id}: is planned as {word}")],
     );
     refused(
         &mutated(|p| {

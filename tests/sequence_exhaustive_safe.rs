@@ -7,7 +7,8 @@
 //! hole at least its drill time, ..., moves back and stands at park for good; activities of
 //! the two booms that conflict may not overlap in time; the makespan is the last end of
 //! drilling. Conflicts with a park count if some timing of some orders keeps them all
-//! apart (then only such timings count), else they are dropped. Conflicts are random but by
+//! apart (then only such timings count); else the round is refused, and only that verdict
+//! is compared. Conflicts are random but by
 //! what the activities are (a stand at a hole or at park, a move between two spots), as the
 //! plan's clearance gives them.
 //!
@@ -352,6 +353,12 @@ proptest! {
         let Some((enforced, optimum)) = brute_force(&inst, &clear) else { return Ok(()) };
         let (got_enforced, got) = sequencer(&inst, &clear);
         prop_assert_eq!(got_enforced, enforced);
+        // A round whose parks cannot be kept apart is refused, and among such orders the
+        // search looks for the fewest crossings of a park, not the shortest makespan: only
+        // the verdict is the exhaustive one's.
+        if !enforced {
+            return Ok(());
+        }
         prop_assert!(
             (got - optimum).abs() <= 1e-6 * optimum.max(1.0),
             "sequencer {} s, exhaustive {} s", got, optimum

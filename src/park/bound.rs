@@ -22,7 +22,7 @@ use crate::plan::clearance::ClearanceModel;
 use crate::plan::collars::PlacedHole;
 use crate::plan::collars::place;
 use crate::plan::from_readings::{Start, request};
-use crate::plan::pairs::{conflicts, static_clearance};
+use crate::plan::pairs::clearance_stage;
 use crate::plan::pipeline::{
     PlanError, depth_stage, face_plane, ik_options, instance, stow_joints,
 };
@@ -103,8 +103,7 @@ pub fn bound(
         &face_plane(&req.face),
         &req.carriage_in_face,
     )?;
-    let posed = static_clearance(&model, &req, &holes, &ik, &mut targets)?;
-    let (conflicts, _) = conflicts(&model, &posed);
+    let (_, conflicts, _) = clearance_stage(&model, &req, &holes, &ik, &req.park, &mut targets)?;
     let depth = depth_stage(&req, &holes, &targets)?;
     let inst = instance(&req, &holes, &depth.length_mm, &targets, conflicts)?;
     let problem = Problem::new(&inst).map_err(|e| PlanError::Schedule(e.into()))?;

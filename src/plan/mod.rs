@@ -26,6 +26,7 @@ pub mod from_readings;
 pub mod motion_law;
 pub mod moves;
 pub mod pairs;
+pub(crate) mod park_blocked;
 pub mod pipeline;
 pub mod precision;
 pub mod replay;

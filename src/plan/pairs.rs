@@ -1,11 +1,13 @@
 //! Clearance stage of the plan: every reachable (hole, boom) configuration posed and checked
 //! against rock and carriage (re-solved with the feed turned when too close), and every
 //! (left hole, right hole) pair measured boom to boom; pairs closer than the margin become
-//! the sequencer's conflicts.
+//! the sequencer's conflicts. `clearance_stage` is the whole stage, with the pairs that
+//! the other boom's park rules out (`plan::park_blocked`).
 
 use super::clearance::{ClearanceModel, PosedBoom};
 use super::collars::PlacedHole;
 use super::error::PlanError;
+use super::park_blocked::rule_out_park_blocked;
 use super::request::PlanRequest;
 use super::sequence::Conflict;
 use super::targets::{Target, alternative_preferences, hole_task, needs_diagnosis, solve_target};
@@ -14,6 +16,31 @@ use crate::rig::{JointVector, Side};
 
 /// A posed configuration and its clearance to rock and carriage, per (hole, boom).
 pub(crate) type Posed = Vec<[Option<(PosedBoom, f64)>; 2]>;
+
+/// The clearance stage: [`static_clearance`], then [`conflicts`], then the pairs that no
+/// timing can drill because of where the other boom can stand, with the booms parked at
+/// `park` ([`rule_out_park_blocked`]). Every caller that must agree with the plan about
+/// which holes a boom can drill runs this.
+pub(crate) fn clearance_stage(
+    model: &ClearanceModel,
+    req: &PlanRequest,
+    holes: &[PlacedHole],
+    ik: &IkOptions,
+    park: &[JointVector; 2],
+    targets: &mut [[Target; 2]],
+) -> Result<(Posed, Vec<Conflict>, PairTable), PlanError> {
+    let mut posed = static_clearance(model, req, holes, ik, targets)?;
+    let (mut found, pairs) = conflicts(model, &posed);
+    rule_out_park_blocked(
+        model,
+        park,
+        &mut posed,
+        targets,
+        &pairs.slack_mm,
+        &mut found,
+    )?;
+    Ok((posed, found, pairs))
+}
 
 /// Poses every reachable (hole, boom) pair. A configuration too close to rock or carriage
 /// is re-solved with the feed turned to other sides of the hole

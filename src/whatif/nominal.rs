@@ -8,7 +8,7 @@
 //!
 //! The full plan does not return the joints of every (hole, boom), only of the holes it
 //! schedules, so they are solved again here by the same functions on the same inputs
-//! (`plan::targets::joint_targets` then `plan::pairs::static_clearance`), which is
+//! (`plan::targets::joint_targets` then `plan::pairs::clearance_stage`), which is
 //! deterministic: the result is checked against the plan's schedule instance (a boom reaches
 //! a hole in one exactly when it does in the other).
 
@@ -20,8 +20,8 @@ use crate::kinematics::Pose;
 use crate::pattern::Pattern;
 use crate::plan::clearance::{ClearanceError, ClearanceModel, MotionBound};
 use crate::plan::collars::place;
-use crate::plan::pairs::static_clearance;
-use crate::plan::pipeline::{PlanError, PlanRequest, face_plane, plan};
+use crate::plan::pairs::clearance_stage;
+use crate::plan::pipeline::{PlanError, PlanRequest, face_plane, plan, stow_joints};
 use crate::plan::sequence::events::round_end_s;
 use crate::plan::targets::{alternative_preferences, hole_task, joint_targets};
 use crate::rig::{JointVector, Rig, Side};
@@ -136,7 +136,8 @@ impl NominalPlan {
         let mut targets = joint_targets(rig, &pose, &holes, &ik);
         let model =
             ClearanceModel::new(rig, &s.clearance, &site.profile, &face_plane(&face), &pose)?;
-        let posed = static_clearance(&model, &req, &holes, &ik, &mut targets)?;
+        let stowed = stow_joints(rig, s, &req.park);
+        let (posed, _, _) = clearance_stage(&model, &req, &holes, &ik, &stowed, &mut targets)?;
         let word = |b: bool| if b { "reachable" } else { "unreachable" };
         for (h, pair) in targets.iter().enumerate() {
             for (k, side) in Side::BOTH.into_iter().enumerate() {

@@ -9,7 +9,7 @@ use crate::kinematics::Pose;
 use crate::pattern::HoleKind;
 use crate::plan::clearance::{ClearanceModel, PosedBoom};
 use crate::plan::file::{PlanFile, PlannedHole};
-use crate::plan::precision::joint_step;
+use crate::plan::precision::{LENGTH_STEP_MM, joint_step};
 use crate::plan::settings::PlanningSettings;
 use crate::rig::Rig;
 use crate::rig::planning::timing::HoleDrill;
@@ -100,8 +100,15 @@ fn check_drill_time(
     tol: &CheckTolerances,
     out: &mut Failures,
 ) {
+    // The length is printed to LENGTH_STEP_MM: half a step of it is drilling time too
+    // (0.005 s at 1 mm/s), besides the times' own rounding.
+    let half_step_s = |d: f64| {
+        s.timing
+            .drill_s(h.length_mm + LENGTH_STEP_MM / 2.0, drill)
+            .map_or(0.0, |x| (x - d).abs())
+    };
     match s.timing.drill_s(h.length_mm, drill) {
-        Ok(d) if !((h.end_s - h.start_s - d).abs() <= tol.time_at(d)) => out.hole(
+        Ok(d) if !((h.end_s - h.start_s - d).abs() <= tol.time_at(d) + half_step_s(d)) => out.hole(
             &h.id,
             format!(
                 "drilling takes {:.3} s in the plan but {d:.3} s for {:.1} mm",

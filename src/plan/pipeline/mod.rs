@@ -32,7 +32,7 @@ use super::depth::{
 };
 use super::file::{PlanFile, Unplanned, Warning};
 use super::moves::motion_clashes;
-use super::pairs::{conflicts, static_clearance};
+use super::pairs::clearance_stage;
 use super::replay::{ReplayLimits, Sampling, replay};
 use super::rounds::rounds_from_plan;
 use super::sequence::safe::TimelineProblem;
@@ -246,9 +246,13 @@ pub fn plan_with(req: &PlanRequest, sampling: Sampling) -> Result<Planned, PlanE
         &face_plane(&face),
         &req.carriage_in_face,
     )?;
-    let posed = static_clearance(&model, req, &holes, &ik, &mut targets)?;
-    let (conflicts, pairs) = conflicts(&model, &posed);
+    let (posed, conflicts, pairs) =
+        clearance_stage(&model, req, &holes, &ik, &req.park, &mut targets)?;
     times.clearance_s = t.elapsed().as_secs_f64();
+    // A round that cannot be timed safely says so; if it could not be blasted anyway, it
+    // says that too, since that is what the user must change first.
+    let lost = lost_cut_note(&holes, &targets);
+    let unsafe_round = |why: String| PlanError::Unsafe(format!("{why}{lost}"));
 
     let t = Instant::now();
     let Depth {
@@ -277,7 +281,7 @@ pub fn plan_with(req: &PlanRequest, sampling: Sampling) -> Result<Planned, PlanE
         &pairs.slack_mm,
     )? {
         Ok(tl) => tl,
-        Err(reason) => return Err(PlanError::Unsafe(reason)),
+        Err(reason) => return Err(unsafe_round(reason)),
     };
     if !timeline.parks_enforced {
         let w = &timeline.park_warnings;
@@ -285,7 +289,7 @@ pub fn plan_with(req: &PlanRequest, sampling: Sampling) -> Result<Planned, PlanE
             0..=2 => String::new(),
             n => format!("; and {} more", n - 2),
         };
-        return Err(PlanError::Unsafe(format!(
+        return Err(unsafe_round(format!(
             "no timing of the chosen orders keeps a boom standing at park clear of the other boom ({} overlaps): {}{more}",
             w.len(),
             w.iter().take(2).cloned().collect::<Vec<_>>().join("; ")
@@ -305,7 +309,7 @@ pub fn plan_with(req: &PlanRequest, sampling: Sampling) -> Result<Planned, PlanE
     // Timing cannot move a boom away from rock or carriage: such a move, or such a park, is
     // a round that cannot be drilled as planned (the replay below would refuse it too).
     if let Some(first) = clashes.first() {
-        return Err(PlanError::Unsafe(format!(
+        return Err(unsafe_round(format!(
             "{} moves come within the rock or carriage margin; first: {}",
             clashes.len(),
             first.text
@@ -314,7 +318,7 @@ pub fn plan_with(req: &PlanRequest, sampling: Sampling) -> Result<Planned, PlanE
     for (k, side) in Side::BOTH.into_iter().enumerate() {
         let c = model.worst(&model.pose(side, &req.park[k])?, None);
         if !c.is_clear() {
-            return Err(PlanError::Unsafe(format!(
+            return Err(unsafe_round(format!(
                 "the {side} boom's park is not clear of rock or carriage: {c}"
             )));
         }
@@ -357,7 +361,7 @@ pub fn plan_with(req: &PlanRequest, sampling: Sampling) -> Result<Planned, PlanE
         },
     );
     if let Some(first) = replayed.failures.first() {
-        return Err(PlanError::Unsafe(format!(
+        return Err(unsafe_round(format!(
             "the replay of the planned round finds {} clashes; first: {first}",
             replayed.failures.len()
         )));
@@ -379,6 +383,33 @@ pub fn plan_with(req: &PlanRequest, sampling: Sampling) -> Result<Planned, PlanE
         timeline,
         times,
     })
+}
+
+/// What a refusal adds when cut or relief holes cannot be drilled by either boom: their ids
+/// and, for the first few, why; empty when every one can be.
+fn lost_cut_note(holes: &[PlacedHole], targets: &[[Target; 2]]) -> String {
+    let lost: Vec<Unplanned> = holes
+        .iter()
+        .zip(targets)
+        .filter(|(h, t)| h.kind.is_cut_family() && t.iter().all(Result::is_err))
+        .map(|(h, t)| unplanned(h, t.iter().filter_map(|t| t.as_ref().err())))
+        .collect();
+    if lost.is_empty() {
+        return String::new();
+    }
+    const SHOWN: usize = 2;
+    let ids: Vec<&str> = lost.iter().map(|u| u.id.as_str()).collect();
+    let why: Vec<String> = lost
+        .iter()
+        .take(SHOWN)
+        .map(|u| format!("{}: {}", u.id, u.reason))
+        .collect();
+    format!(
+        "; and the round could not be blasted anyway: no boom can drill cut or relief hole {} ({}{})",
+        ids.join(", "),
+        why.join("; "),
+        if lost.len() > SHOWN { "; ..." } else { "" }
+    )
 }
 
 /// `hole` as unplanned, with the reasons of its failed targets.

@@ -13,6 +13,7 @@
 pub mod bound;
 pub mod clique;
 pub mod construct;
+pub mod crossings;
 pub mod decode;
 pub mod delta;
 pub mod events;

@@ -17,6 +17,7 @@
 //! that keeps every park conflict apart exists), then the makespan. Orders whose waitless
 //! chains cannot beat the incumbent are skipped before their conflicts are asked for.
 
+use super::crossings::least_park_crossings;
 use super::events::{ActivityConflict, BoomChain, EventGraph, EventTiming, drill_end_s, span};
 use super::model::{BOOMS, Problem};
 use super::safe_search::{ChainConflicts, SafeCost, chain_floor_s, chains_of};
@@ -195,6 +196,7 @@ pub fn exact_safe<C: ChainConflicts>(
                     continue;
                 }
                 let table = conflicts.table(&orders, &chains, true)?;
+                let last = [chains[0].activities() - 1, chains[1].activities() - 1];
                 let (hard, park) = table.conflicts();
                 // The exact table may have found more bad moves.
                 let bad = conflicts.bad_moves(&orders);
@@ -227,6 +229,11 @@ pub fn exact_safe<C: ChainConflicts>(
                     let cost = SafeCost {
                         bad_moves: bad,
                         parks_enforced: enforced,
+                        park_crossings: if enforced {
+                            0
+                        } else {
+                            least_park_crossings(&mut &table, last).unwrap_or(u32::MAX)
+                        },
                         makespan_s: o.makespan_s,
                         finish_s: o.finish_s,
                     };

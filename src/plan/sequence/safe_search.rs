@@ -12,7 +12,9 @@
 //! **Objective** ([`SafeCost::better_than`]), lexicographic: fewest moves that come too
 //! close to rock or carriage (timing cannot fix those); then orders whose round can be
 //! finished with the parks enforced (no stay or move of one boom near the other boom's park
-//! while it stands there) come first; then the makespan; then the sum of the booms' finishes.
+//! while it stands there) come first; among orders that cannot, the fewest park crossings
+//! that finishing them needs ([`super::crossings`]), which is what leads the search to
+//! orders that can; then the makespan; then the sum of the booms' finishes.
 //! The walk's times are the earliest of the orientation it meets (each step starts as soon
 //! as its own boom and the conflicting activities already ended allow), so its makespan is
 //! that of a real safe schedule; the caller's final timing can only shorten it.
@@ -53,6 +55,7 @@
 //! Nearest is by round-trip move time ([`super::search::near_lists`]). Every candidate keeps
 //! each hole on a boom that reaches it.
 
+use super::crossings::least_park_crossings;
 use super::events::BoomChain;
 use super::grid::{Cells, ConflictTable};
 use super::model::{BOOMS, Problem};
@@ -184,7 +187,7 @@ pub fn walk_cost_cells(
     resume: Option<Resume<'_>>,
     scratch: &mut WalkScratch,
 ) -> SafeCost {
-    walk_cost_until(chains, cells, |_, _| false, resume, scratch).unwrap_or(SafeCost::NONE)
+    walk_cost_until(chains, cells, |_, _, _| false, resume, scratch).unwrap_or(SafeCost::NONE)
 }
 
 /// Whether the walk's cost of `chains` (with `bad_moves`) is [`SafeCost::better_than`]
@@ -199,8 +202,9 @@ pub fn walk_beats(
     resume: Option<Resume<'_>>,
     scratch: &mut WalkScratch,
 ) -> bool {
-    let stop =
-        |enforce: bool, least: [f64; BOOMS]| incumbent.unbeatable_by(bad_moves, enforce, least);
+    let stop = |enforce: bool, least: [f64; BOOMS], crossings: u32| {
+        incumbent.unbeatable_by(bad_moves, enforce, crossings, least)
+    };
     walk_cost_until(chains, cells, stop, resume, scratch).is_some_and(|mut c| {
         c.bad_moves = bad_moves;
         c.better_than(incumbent)
@@ -208,16 +212,31 @@ pub fn walk_beats(
 }
 
 /// The walk's cost, the parks enforced if the round can be finished that way; `None` if
-/// `stop(enforce, least finishes)` stopped the walk that would have given it.
+/// `stop(enforce, least finishes, park crossings)` stopped the walk that would have given
+/// it. Without the parks, the cost carries the fewest crossings of them
+/// ([`least_park_crossings`]).
 fn walk_cost_until(
     chains: &[BoomChain; BOOMS],
     cells: &mut impl Cells,
-    mut stop: impl FnMut(bool, [f64; BOOMS]) -> bool,
+    mut stop: impl FnMut(bool, [f64; BOOMS], u32) -> bool,
     resume: Option<Resume<'_>>,
     scratch: &mut WalkScratch,
 ) -> Option<SafeCost> {
     for enforce in [true, false] {
-        let stop = |least| stop(enforce, least);
+        // Orders that cannot keep the parks apart are told apart by how close they come.
+        let crossings = if enforce {
+            0
+        } else {
+            if stop(false, chain_floor_s(chains), 0) {
+                return None;
+            }
+            let last = [chains[0].activities() - 1, chains[1].activities() - 1];
+            match least_park_crossings(cells, last) {
+                Some(c) => c,
+                None => break,
+            }
+        };
+        let stop = |least| stop(enforce, least, crossings);
         match walk_cells_until_in(chains, cells, enforce, stop, resume, scratch) {
             Walked::Finished => {}
             Walked::Stopped => return None,
@@ -235,6 +254,7 @@ fn walk_cost_until(
         return Some(SafeCost {
             bad_moves: 0,
             parks_enforced: enforce,
+            park_crossings: crossings,
             makespan_s: finish_s[0].max(finish_s[1]),
             finish_s,
         });

@@ -107,6 +107,7 @@ proptest::proptest! {
         inc_parks in proptest::bool::ANY,
         shift in proptest::sample::select(vec![-5.0, -1e-7, -1e-10, 0.0, 1e-10, 1e-7, 5.0]),
         sum_shift in proptest::sample::select(vec![-3.0, 0.0, 3.0]),
+        cross_shift in proptest::sample::select(vec![-1i64, 0, 1]),
     ) {
         let unit = |i: u64| unit(seed, i);
         let chain = |k: u64, m: usize| BoomChain {
@@ -127,6 +128,11 @@ proptest::proptest! {
         let incumbent = SafeCost {
             bad_moves: inc_bad,
             parks_enforced: inc_parks,
+            park_crossings: if inc_parks {
+                0
+            } else {
+                u32::try_from((i64::from(full.park_crossings.min(10)) + cross_shift).max(0)).unwrap_or(0)
+            },
             makespan_s: if full.makespan_s.is_finite() { full.makespan_s + shift } else { 1e4 },
             finish_s: [
                 full.finish_s[0].min(1e4) + shift + sum_shift,
@@ -390,7 +396,8 @@ fn the_gather_move_puts_the_holes_only_a_parked_partner_allows_where_the_parks_a
     // Holes 5 and 6 conflict with every other hole, so each can be drilled only while the
     // other boom stands at park; on the right boom the left boom's park blocks them. Kept
     // apart on the right, no single move (of up to three holes, a swap or a 2-opt) takes
-    // both to the left, where the parks can be enforced; the gather move does.
+    // both to the left, where the parks can be enforced; but each one moved lowers the
+    // crossings of a park that finishing the round needs, and the search follows them.
     let mut stays = Vec::new();
     for x in [5, 6] {
         for g in (0..7).filter(|&g| g != x) {
@@ -406,6 +413,7 @@ fn the_gather_move_puts_the_holes_only_a_parked_partner_allows_where_the_parks_a
     let mut orders = [vec![0, 1, 2], vec![5, 3, 4, 6]];
     let start = safe_cost(&p, &mut oracle, &orders).expect("cost");
     assert!(!start.parks_enforced);
+    assert_eq!(start.park_crossings, 2, "{start:?}");
     let limits = SafeSearchLimits {
         neighbours: 6,
         segment_max: 3,
@@ -414,8 +422,8 @@ fn the_gather_move_puts_the_holes_only_a_parked_partner_allows_where_the_parks_a
         restarts: false,
     };
     let (cost, stats) = improve_safe(&p, &mut oracle, &mut orders, limits).expect("search");
-    assert!(cost.parks_enforced, "{orders:?} {cost:?}");
-    assert!(stats.gathered > 0, "{stats:?}");
+    assert!(cost.parks_enforced, "{orders:?} {cost:?} {stats:?}");
+    assert_eq!(cost.park_crossings, 0);
     assert!(orders[1].iter().all(|&h| h != 5 && h != 6), "{orders:?}");
 }
 

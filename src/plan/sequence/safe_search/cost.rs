@@ -1,6 +1,14 @@
 //! The safe-timeline search's objective ([`SafeCost`]): fewest bad moves, then parks
-//! enforced, then the makespan, then the sum of the booms' finishes; and the bounds that let
-//! a candidate be rejected before or during its walk.
+//! enforced, then (when they are not) the fewest crossings of a park conflict that finishing
+//! the round needs, then the makespan, then the sum of the booms' finishes; and the bounds
+//! that let a candidate be rejected before or during its walk.
+//!
+//! A round whose parks cannot be enforced is refused, so among such orders the makespan
+//! means little; what the search needs from them is a way towards orders that enforce the
+//! parks. The count of crossings is that way
+//! ([`crate::plan::sequence::crossings::least_park_crossings`], 0 exactly when the parks can be
+//! kept apart): a hole that only a parked partner allows, moved to where the partner is out
+//! at work (or to the other boom), counts one fewer.
 
 use super::super::decode::earlier;
 use super::super::model::BOOMS;
@@ -19,6 +27,10 @@ pub struct SafeCost {
     pub bad_moves: usize,
     /// Whether the round can be finished with conflicts against the parks kept apart.
     pub parks_enforced: bool,
+    /// When the parks are not enforced, the fewest crossings of a conflict with a boom
+    /// standing at park on any way to finish the round
+    /// ([`crate::plan::sequence::crossings::least_park_crossings`]); 0 when they are.
+    pub park_crossings: u32,
     /// End of the last hole, s (infinite when no safe timing exists).
     pub makespan_s: f64,
     /// When each boom ends its last hole, s.
@@ -30,6 +42,7 @@ impl SafeCost {
     pub const NONE: SafeCost = SafeCost {
         bad_moves: usize::MAX,
         parks_enforced: false,
+        park_crossings: u32::MAX,
         makespan_s: f64::INFINITY,
         finish_s: [f64::INFINITY; BOOMS],
     };
@@ -44,19 +57,27 @@ impl SafeCost {
         // A candidate that enforces the parks is the hardest to rule out. Less EPS_S: the
         // floors add the durations in another order than the walk, so they may exceed its
         // finishes by rounding.
-        self.unbeatable(bad_moves, true, floor_s, EPS_S)
+        self.unbeatable(bad_moves, true, 0, floor_s, EPS_S)
     }
 
-    /// Whether no cost with `bad_moves`, `parks_enforced` and finishes at least `least_s`
-    /// can be [`Self::better_than`] `self` (allowing `BOUND_SLACK_S` for the rounding of
-    /// the bounds): what lets a screening walk stop early.
+    /// Whether no cost with `bad_moves`, `parks_enforced`, at least `least_crossings` park
+    /// crossings and finishes at least `least_s` can be [`Self::better_than`] `self`
+    /// (allowing `BOUND_SLACK_S` for the rounding of the bounds): what lets a screening walk
+    /// stop early.
     pub fn unbeatable_by(
         &self,
         bad_moves: usize,
         parks_enforced: bool,
+        least_crossings: u32,
         least_s: [f64; BOOMS],
     ) -> bool {
-        self.unbeatable(bad_moves, parks_enforced, least_s, BOUND_SLACK_S)
+        self.unbeatable(
+            bad_moves,
+            parks_enforced,
+            least_crossings,
+            least_s,
+            BOUND_SLACK_S,
+        )
     }
 
     /// [`Self::unbeatable_by`] with the bounds lowered by `slack_s`.
@@ -64,6 +85,7 @@ impl SafeCost {
         &self,
         bad_moves: usize,
         parks_enforced: bool,
+        least_crossings: u32,
         least_s: [f64; BOOMS],
         slack_s: f64,
     ) -> bool {
@@ -73,6 +95,9 @@ impl SafeCost {
         if parks_enforced != self.parks_enforced {
             // Enforcing the parks beats not enforcing them, whatever the makespan.
             return !parks_enforced;
+        }
+        if !parks_enforced && least_crossings != self.park_crossings {
+            return least_crossings > self.park_crossings;
         }
         if !self.makespan_s.is_finite() {
             return false;
@@ -87,7 +112,7 @@ impl SafeCost {
     }
 
     /// The search's objective: fewest bad moves first, then parks enforced, then the
-    /// makespan, then the sum of finishes.
+    /// fewest park crossings, then the makespan, then the sum of finishes.
     pub fn better_than(&self, other: &SafeCost) -> bool {
         if !self.makespan_s.is_finite() {
             return false;
@@ -97,6 +122,9 @@ impl SafeCost {
         }
         if self.parks_enforced != other.parks_enforced {
             return self.parks_enforced && self.makespan_s.is_finite();
+        }
+        if self.park_crossings != other.park_crossings {
+            return self.park_crossings < other.park_crossings;
         }
         let sum = |c: &SafeCost| c.finish_s[0] + c.finish_s[1];
         earlier(self.makespan_s, sum(self), other.makespan_s, sum(other))
