@@ -127,6 +127,22 @@ fn planning_with_the_best_spots_readings_gives_the_advertised_plan() {
 }
 
 #[test]
+fn a_spot_the_booms_cannot_align_from_says_how_far_off_and_which_joints_held() {
+    // 3.5 m back, the feeds cannot reach back to the lasers' targets.
+    let d = park(&["--distance", "3500", "--offset", "0"]);
+    let c = &d["candidates"][1];
+    assert!(c["left"].is_null() || c["right"].is_null(), "{c}");
+    let why = c["no_plan"].as_str().unwrap_or_default();
+    assert!(
+        why.contains("align with its laser (")
+            && why.contains("best attempt misses by")
+            && why.contains("joints at a limit: ")
+            && why.contains("d6"),
+        "{why}"
+    );
+}
+
+#[test]
 fn every_candidates_readings_locate_back_to_its_pose() {
     let d = park(&[
         "--distance",

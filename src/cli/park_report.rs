@@ -64,11 +64,29 @@ fn opt(v: Option<f64>) -> Value {
 pub fn why_not(e: &Evaluation) -> Option<String> {
     match &e.verdict {
         Verdict::Planned { .. } => None,
-        Verdict::CannotAlign(sides) => Some(if sides.len() == 1 {
-            format!("the {} boom cannot align with its laser", sides[0].name())
-        } else {
-            "neither boom can align with its laser".to_string()
-        }),
+        Verdict::CannotAlign(failed) => {
+            let why = |f: &jumbo::ik::AimError| {
+                format!(
+                    "best attempt misses by {:.0} mm and {:.1} deg, joints at a limit: {}",
+                    f.position_mm, f.angle_deg, f.limited
+                )
+            };
+            Some(match failed.as_slice() {
+                [one] => format!(
+                    "the {} boom cannot align with its laser ({})",
+                    one.side.name(),
+                    why(one)
+                ),
+                _ => format!(
+                    "neither boom can align with its laser ({})",
+                    failed
+                        .iter()
+                        .map(|f| format!("{}: {}", f.side.name(), why(f)))
+                        .collect::<Vec<_>>()
+                        .join("; ")
+                ),
+            })
+        }
         Verdict::NotLocated(m) => Some(format!("cannot be located: {m}")),
         Verdict::NoneReachable { .. } => Some("no hole can be drilled from here".into()),
         Verdict::Unsafe(m) => Some(format!("cannot be drilled safely: {m}")),

@@ -102,7 +102,9 @@ pub fn aim(
     Err(aim_error(boom, &out.joints, &out.error, opts))
 }
 
-fn aim_error(boom: &Boom, q: &JointVector, error: &TaskError, opts: &IkOptions) -> AimError {
+/// The error of an aim of `boom` that failed with best attempt `q` missing by `error`: the
+/// joints pinned at a limit of `opts`' ranges are named.
+pub fn aim_error(boom: &Boom, q: &JointVector, error: &TaskError, opts: &IkOptions) -> AimError {
     let bounds = super::bounds::Bounds::new(boom, opts.margin_rad, opts.margin_mm);
     let limited: Vec<&str> = (0..q.len())
         .filter(|&i| bounds.at_bound(q, i))

@@ -9,6 +9,7 @@ use nalgebra::Point3;
 
 use super::bound::Bound;
 use super::candidate::Spot;
+use crate::ik::AimError;
 use crate::kinematics::Pose;
 use crate::locate::Location;
 use crate::pattern::Pattern;
@@ -61,8 +62,9 @@ impl<'a> ParkContext<'a> {
 /// How the round came out at a candidate.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Verdict {
-    /// A boom cannot align with its laser here (these booms), so nothing was planned.
-    CannotAlign(Vec<Side>),
+    /// A boom cannot align with its laser here (these booms, each with its best attempt
+    /// and the joints at a limit in it), so nothing was planned.
+    CannotAlign(Vec<AimError>),
     /// The readings could not be located.
     NotLocated(String),
     /// A plan was made.
@@ -187,8 +189,9 @@ pub fn evaluate(ctx: &ParkContext, spot: &Spot) -> Evaluation {
 pub fn prepare(ctx: &ParkContext, spot: &Spot) -> Prepared {
     let pose = spot.carriage_in_face(ctx.rig);
     let aim =
-        |side: Side, face_z: f64| aim_side(ctx.rig, ctx.site, &pose, side, face_z, &ctx.habit).ok();
-    let readings = [aim(Side::Left, 0.0), aim(Side::Right, -ctx.left_ahead_mm)];
+        |side: Side, face_z: f64| aim_side(ctx.rig, ctx.site, &pose, side, face_z, &ctx.habit);
+    let aimed = [aim(Side::Left, 0.0), aim(Side::Right, -ctx.left_ahead_mm)];
+    let readings = [aimed[0].clone().ok(), aimed[1].clone().ok()];
     let mut eval = Evaluation {
         spot: *spot,
         carriage_in_face: pose,
@@ -199,13 +202,8 @@ pub fn prepare(ctx: &ParkContext, spot: &Spot) -> Prepared {
         bound: None,
     };
     let [Some(left), Some(right)] = readings else {
-        let sides = Side::BOTH
-            .into_iter()
-            .zip(readings)
-            .filter(|(_, r)| r.is_none())
-            .map(|(s, _)| s)
-            .collect();
-        eval.verdict = Verdict::CannotAlign(sides);
+        let failed = aimed.into_iter().filter_map(Result::err).collect();
+        eval.verdict = Verdict::CannotAlign(failed);
         return Prepared { eval, start: None };
     };
     let ideal = [left, right];
@@ -306,7 +304,15 @@ mod tests {
             muck_mm: 400.0,
         };
         let e = evaluate(&ctx, &spot);
-        assert!(matches!(&e.verdict, Verdict::CannotAlign(s) if s.contains(&Side::Right)));
+        let Verdict::CannotAlign(failed) = &e.verdict else {
+            panic!("{:?}", e.verdict)
+        };
+        assert!(failed.iter().any(|f| f.side == Side::Right), "{failed:?}");
+        // The verdict says which joints held the aim back, as `jumbo locate`'s aim does.
+        assert!(
+            failed.iter().all(|f| f.limited != "see jumbo ik"),
+            "{failed:?}"
+        );
         assert_eq!(
             (e.planned(), e.makespan_s(), e.hole_error_mm),
             (0, None, None)

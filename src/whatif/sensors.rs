@@ -16,7 +16,7 @@
 
 use super::rng::Stream;
 use super::scenario::Scenario;
-use crate::ik::aim::alignment_task;
+use crate::ik::aim::{aim_error, alignment_task};
 use crate::ik::{AimError, IkOptions, solve};
 use crate::kinematics::Pose;
 use crate::locate::attitude::roll;
@@ -109,13 +109,7 @@ pub fn aim_side(
     let task = alignment_task(boom, carriage_in_face, site.laser(side), face_z);
     let sol = solve(boom, &task, habit.0[k].as_ref(), &opts);
     if !sol.solved {
-        return Err(AimError {
-            side,
-            position_mm: sol.error.position_mm,
-            angle_deg: sol.error.angle_rad.to_degrees(),
-            limited: "see jumbo ik".into(),
-            best: sol.joints,
-        });
+        return Err(aim_error(boom, &sol.joints, &sol.error, &opts));
     }
     Ok(boom.readings_from_joints(&sol.joints))
 }

@@ -6,7 +6,7 @@
 //! crossings do, and they are 0 exactly when the round can be finished with the parks
 //! counting ([`super::grid::Finishable`]).
 
-use super::grid::Cells;
+use super::grid::{CellKind, Cells};
 use super::model::BOOMS;
 
 /// The fewest crossings of a park conflict on any way to finish the round from the start,
@@ -20,12 +20,10 @@ pub fn least_park_crossings(cells: &mut impl Cells, last: [usize; BOOMS]) -> Opt
     const NEVER: u32 = u32::MAX;
     let (na, nb) = (last[0] / 2 + 1, last[1] / 2 + 1);
     // What a cell or a step costs: 0 clear, 1 a park conflict, NEVER a hard one.
-    let mut weight = |a: usize, b: usize| {
-        if cells.clash(a, b, false) {
-            NEVER
-        } else {
-            u32::from(cells.clash(a, b, true))
-        }
+    let mut weight = |a: usize, b: usize| match cells.kind(a, b) {
+        CellKind::Free => 0,
+        CellKind::Park => 1,
+        CellKind::Hard => NEVER,
     };
     let add = |x: u32, y: u32| {
         if x == NEVER || y == NEVER {

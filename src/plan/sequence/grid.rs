@@ -141,6 +141,30 @@ pub trait Cells {
     fn known_finishable(&mut self, _ia: usize, _ib: usize, _enforce_parks: bool) -> Option<bool> {
         None
     }
+
+    /// What cell (a, b) is: [`CellKind::Free`], [`CellKind::Park`] (a conflict only when
+    /// the parks count) or [`CellKind::Hard`]. By default from [`Self::clash`] asked both
+    /// ways; an implementation may answer it in one lookup.
+    fn kind(&mut self, a: usize, b: usize) -> CellKind {
+        if self.clash(a, b, false) {
+            CellKind::Hard
+        } else if self.clash(a, b, true) {
+            CellKind::Park
+        } else {
+            CellKind::Free
+        }
+    }
+}
+
+/// What a cell of the progress grid is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CellKind {
+    /// The two activities may overlap.
+    Free,
+    /// They may not when the parks count (one of them is a park).
+    Park,
+    /// They may never.
+    Hard,
 }
 
 impl Cells for &ConflictTable {
@@ -149,6 +173,14 @@ impl Cells for &ConflictTable {
             FREE => false,
             PARK => enforce_parks,
             _ => true,
+        }
+    }
+
+    fn kind(&mut self, a: usize, b: usize) -> CellKind {
+        match self.cells[a * self.cols + b] {
+            FREE => CellKind::Free,
+            PARK => CellKind::Park,
+            _ => CellKind::Hard,
         }
     }
 }

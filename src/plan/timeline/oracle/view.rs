@@ -3,7 +3,7 @@
 //! every candidate's ([`Incumbent`]): there a candidate takes the incumbent's answer to
 //! whether the round can still be finished.
 
-use super::super::super::sequence::grid::{Cells, LazyFinishable};
+use super::super::super::sequence::grid::{CellKind, Cells, LazyFinishable};
 use super::super::super::sequence::model::BOOMS;
 use super::{ActivityClearance, CLASH, Spot, UNKNOWN};
 
@@ -123,6 +123,20 @@ impl Cells for View<'_, '_> {
         }
         let (x, y) = (self.codes[0][a], self.codes[1][b]);
         self.oracle.clash_by_code(a % 2 == 1, x, b % 2 == 1, y)
+    }
+
+    #[inline]
+    fn kind(&mut self, a: usize, b: usize) -> CellKind {
+        let park = a == 0 || b == 0 || a == self.last[0] || b == self.last[1];
+        let (x, y) = (self.codes[0][a], self.codes[1][b]);
+        match (
+            self.oracle.clash_by_code(a % 2 == 1, x, b % 2 == 1, y),
+            park,
+        ) {
+            (false, _) => CellKind::Free,
+            (true, true) => CellKind::Park,
+            (true, false) => CellKind::Hard,
+        }
     }
 
     /// In the corner shared with the incumbent, the incumbent's answer.
