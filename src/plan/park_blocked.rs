@@ -2,14 +2,14 @@
 //! clearance stage, between the pairs and the depth compensation.
 //!
 //! While boom k stands at hole h, the other boom is somewhere: at its park, at one of its
-//! holes, or moving between two of those (and a move starts and ends at one, so it comes
-//! as close as its ends do). If boom k at h comes within the boom-to-boom margin of the
-//! other boom at its park and at every hole the other boom may drill, then every activity
+//! holes, or moving between two of those. A move starts and ends at one, and the safe
+//! timeline counts a move whose end is within the margin as a conflict
+//! ([`super::clearance::certify`]). So if boom k at h comes within the boom-to-boom margin
+//! of the other boom at its park and at every hole the other boom can drill, every activity
 //! of the other boom conflicts with that stay, and no timing of any order drills h on k.
 //! The pair is then unreachable, with that reason, before the depth compensation and the
 //! sequencer see it: a hole neither boom can drill this way is reported as unplanned, and
 //! the search is not left to discover, order by order, that it cannot be timed.
-//!
 
 use super::clearance::{ClearanceModel, PosedBoom};
 use super::error::PlanError;
