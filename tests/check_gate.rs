@@ -640,3 +640,19 @@ fn joints_that_miss_the_collar_are_refused_by_forward_kinematics() {
         &[&format!("hole {id}: forward kinematics puts the bit")],
     );
 }
+
+#[test]
+fn a_drilling_time_just_off_its_length_is_refused_and_the_printed_rounding_is_not() {
+    let plan = &default_plan().1;
+    let id = plan.holes[0].id.clone();
+    // 0.05 s shorter than its length drills in: more than the times' and the length's
+    // printed precision allow.
+    refused(
+        &mutated(|p| p.holes[0].end_s -= 0.05),
+        &[&format!("hole {id}: drilling takes")],
+    );
+    // 0.005 s shorter: within what rounding the times to 0.01 s can do.
+    let near = mutated(|p| p.holes[0].end_s -= 0.005);
+    let (code, _, err) = check_text(&jumbo::plan::file::to_ron(&near).unwrap(), &[]);
+    assert_eq!(code, 0, "{err}");
+}
