@@ -222,44 +222,46 @@ fn walk_cost_until(
     resume: Option<Resume<'_>>,
     scratch: &mut WalkScratch,
 ) -> Option<SafeCost> {
-    for enforce in [true, false] {
-        // Orders that cannot keep the parks apart are told apart by how close they come.
-        let crossings = if enforce {
-            0
-        } else {
-            if stop(false, chain_floor_s(chains), 0) {
-                return None;
-            }
-            let last = [chains[0].activities() - 1, chains[1].activities() - 1];
-            match least_park_crossings(cells, last) {
-                Some(c) => c,
-                None => break,
-            }
-        };
-        let stop = |least| stop(enforce, least, crossings);
-        match walk_cells_until_in(chains, cells, enforce, stop, resume, scratch) {
-            Walked::Finished => {}
-            Walked::Stopped => return None,
-            Walked::Unfinishable => continue,
+    // While a cost that does not keep the parks apart can still win (the incumbent does not
+    // either), the fewest crossings of a park come first: 0 is exactly a round that can be
+    // finished with the parks counting, so they also say which walk to take, and a round
+    // that cannot keep them apart is not walked twice.
+    let crossings = if stop(false, chain_floor_s(chains), 0) {
+        None
+    } else {
+        let last = [chains[0].activities() - 1, chains[1].activities() - 1];
+        match least_park_crossings(cells, last) {
+            Some(c) => Some(c),
+            None => return Some(SafeCost::NONE),
         }
-        let times = scratch.times();
-        let finish_s: [f64; BOOMS] = std::array::from_fn(|k| {
-            let m = chains[k].holes();
-            if m == 0 {
-                0.0
-            } else {
-                times[k][2 * m] + chains[k].drill_s[m - 1]
-            }
-        });
-        return Some(SafeCost {
-            bad_moves: 0,
-            parks_enforced: enforce,
-            park_crossings: crossings,
-            makespan_s: finish_s[0].max(finish_s[1]),
-            finish_s,
-        });
+    };
+    let enforce = crossings.is_none_or(|c| c == 0);
+    let crossings = crossings.unwrap_or(0);
+    let stop_walk = |least| stop(enforce, least, crossings);
+    match walk_cells_until_in(chains, cells, enforce, stop_walk, resume, scratch) {
+        Walked::Finished => {}
+        Walked::Stopped => return None,
+        // Not counted, the crossings left only a cost that keeps the parks apart able to
+        // win, and this one cannot: stopped. (Counted, they said the walk can finish.)
+        Walked::Unfinishable if stop(false, chain_floor_s(chains), 0) => return None,
+        Walked::Unfinishable => return Some(SafeCost::NONE),
     }
-    Some(SafeCost::NONE)
+    let times = scratch.times();
+    let finish_s: [f64; BOOMS] = std::array::from_fn(|k| {
+        let m = chains[k].holes();
+        if m == 0 {
+            0.0
+        } else {
+            times[k][2 * m] + chains[k].drill_s[m - 1]
+        }
+    });
+    Some(SafeCost {
+        bad_moves: 0,
+        parks_enforced: enforce,
+        park_crossings: crossings,
+        makespan_s: finish_s[0].max(finish_s[1]),
+        finish_s,
+    })
 }
 
 /// The exact safe cost of `orders`.
