@@ -643,6 +643,8 @@ fn joints_that_miss_the_collar_are_refused_by_forward_kinematics() {
 
 #[test]
 fn a_drilling_time_just_off_its_length_is_refused_and_the_printed_rounding_is_not() {
+    // At this rig's rates the length's half step is well under a millisecond of drilling;
+    // where it is not (a 3 mm/s rig), `input_caps`' too-slow-rig test plans and checks.
     let plan = &default_plan().1;
     let id = plan.holes[0].id.clone();
     // 0.05 s shorter than its length drills in: more than the times' and the length's

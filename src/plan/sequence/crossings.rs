@@ -3,8 +3,10 @@
 //!
 //! A round whose parks cannot be kept apart is refused, so a search among such orders needs
 //! a measure that falls as the orders come nearer to it; the makespan does not. The
-//! crossings do, and they are 0 exactly when the round can be finished with the parks
-//! counting ([`super::grid::Finishable`]).
+//! crossings do, and they are 0 exactly when the round can be finished on the progress grid
+//! (one boom stepping at a time) with the parks counting ([`super::grid::Finishable`]); the
+//! exact timing of a small round ([`super::safe_exact`]) may keep the parks apart where the
+//! grid cannot.
 
 use super::grid::{CellKind, Cells};
 use super::model::BOOMS;

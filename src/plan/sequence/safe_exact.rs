@@ -14,7 +14,8 @@
 //! them and every order of each boom's holes, up to [`SAFE_EXACT_MAX_HOLES`] holes, within
 //! [`MAX_ENUMERATION_NODES`] orientation nodes in all. The
 //! objective is [`SafeCost::better_than`]'s: fewest bad moves, then parks enforced (a timing
-//! that keeps every park conflict apart exists), then the makespan. Orders whose waitless
+//! that keeps every park conflict apart exists), then, when none does, the fewest park
+//! crossings on the progress grid ([`super::crossings`]), then the makespan. Orders whose waitless
 //! chains cannot beat the incumbent are skipped before their conflicts are asked for.
 
 use super::crossings::least_park_crossings;
@@ -202,18 +203,27 @@ pub fn exact_safe<C: ChainConflicts>(
                 let bad = conflicts.bad_moves(&orders);
                 let mut all = hard.clone();
                 all.extend(park.iter().copied());
+                // Should the parks not be kept apart, the fewest crossings of them on the
+                // progress grid (at least 1: 0 is a grid that keeps them apart, and only a
+                // spent budget leaves such orders untimed with them).
+                let crossings =
+                    least_park_crossings(&mut &table, last).map_or(u32::MAX, |c| c.max(1));
                 let bound = |enforce: bool| {
-                    if bad < best.bad_moves
-                        || (bad == best.bad_moves && enforce && !best.parks_enforced)
-                    {
+                    let wins_outright = bad < best.bad_moves
+                        || (bad == best.bad_moves
+                            && !best.parks_enforced
+                            && (enforce || crossings < best.park_crossings));
+                    if wins_outright {
                         f64::INFINITY
                     } else {
                         best.makespan_s + EPS_S
                     }
                 };
                 // Without the parks only helps if it can beat the incumbent at all.
-                let unenforced =
-                    bad < best.bad_moves || (bad == best.bad_moves && !best.parks_enforced);
+                let unenforced = bad < best.bad_moves
+                    || (bad == best.bad_moves
+                        && !best.parks_enforced
+                        && crossings <= best.park_crossings);
                 if budget == 0 {
                     return Ok(found);
                 }
@@ -229,11 +239,7 @@ pub fn exact_safe<C: ChainConflicts>(
                     let cost = SafeCost {
                         bad_moves: bad,
                         parks_enforced: enforced,
-                        park_crossings: if enforced {
-                            0
-                        } else {
-                            least_park_crossings(&mut &table, last).unwrap_or(u32::MAX)
-                        },
+                        park_crossings: if enforced { 0 } else { crossings },
                         makespan_s: o.makespan_s,
                         finish_s: o.finish_s,
                     };

@@ -187,7 +187,8 @@ pub fn walk_cost_cells(
     resume: Option<Resume<'_>>,
     scratch: &mut WalkScratch,
 ) -> SafeCost {
-    walk_cost_until(chains, cells, |_, _, _| false, resume, scratch).unwrap_or(SafeCost::NONE)
+    walk_cost_until(chains, cells, |_, _, _| false, false, resume, scratch)
+        .unwrap_or(SafeCost::NONE)
 }
 
 /// Whether the walk's cost of `chains` (with `bad_moves`) is [`SafeCost::better_than`]
@@ -205,7 +206,8 @@ pub fn walk_beats(
     let stop = |enforce: bool, least: [f64; BOOMS], crossings: u32| {
         incumbent.unbeatable_by(bad_moves, enforce, crossings, least)
     };
-    walk_cost_until(chains, cells, stop, resume, scratch).is_some_and(|mut c| {
+    let crossings_first = !incumbent.parks_enforced;
+    walk_cost_until(chains, cells, stop, crossings_first, resume, scratch).is_some_and(|mut c| {
         c.bad_moves = bad_moves;
         c.better_than(incumbent)
     })
@@ -214,36 +216,57 @@ pub fn walk_beats(
 /// The walk's cost, the parks enforced if the round can be finished that way; `None` if
 /// `stop(enforce, least finishes, park crossings)` stopped the walk that would have given
 /// it. Without the parks, the cost carries the fewest crossings of them
-/// ([`least_park_crossings`]).
+/// ([`least_park_crossings`]). With `crossings_first` (the caller expects orders that
+/// cannot keep the parks apart, as when its incumbent cannot) they are counted first and
+/// choose the walk, so such orders are walked once; else the walk with the parks goes first
+/// and they are counted only if it cannot finish (one path of cells, not the whole grid).
 fn walk_cost_until(
     chains: &[BoomChain; BOOMS],
     cells: &mut impl Cells,
     mut stop: impl FnMut(bool, [f64; BOOMS], u32) -> bool,
+    crossings_first: bool,
     resume: Option<Resume<'_>>,
     scratch: &mut WalkScratch,
 ) -> Option<SafeCost> {
-    // While a cost that does not keep the parks apart can still win (the incumbent does not
-    // either), the fewest crossings of a park come first: 0 is exactly a round that can be
-    // finished with the parks counting, so they also say which walk to take, and a round
-    // that cannot keep them apart is not walked twice.
-    let crossings = if stop(false, chain_floor_s(chains), 0) {
-        None
-    } else {
-        let last = [chains[0].activities() - 1, chains[1].activities() - 1];
+    let last = [chains[0].activities() - 1, chains[1].activities() - 1];
+    // A cost that does not keep the parks apart can win only if stop says so.
+    let unenforced_may_win = |stop: &mut dyn FnMut(bool, [f64; BOOMS], u32) -> bool| {
+        !stop(false, chain_floor_s(chains), 0)
+    };
+    let mut crossings = None;
+    if crossings_first && unenforced_may_win(&mut stop) {
         match least_park_crossings(cells, last) {
-            Some(c) => Some(c),
+            Some(c) => crossings = Some(c),
             None => return Some(SafeCost::NONE),
         }
+    }
+    let mut enforce = crossings.is_none_or(|c| c == 0);
+    let walked = {
+        let c = crossings.unwrap_or(0);
+        let stop_walk = |least| stop(enforce, least, c);
+        walk_cells_until_in(chains, cells, enforce, stop_walk, resume, scratch)
     };
-    let enforce = crossings.is_none_or(|c| c == 0);
-    let crossings = crossings.unwrap_or(0);
-    let stop_walk = |least| stop(enforce, least, crossings);
-    match walk_cells_until_in(chains, cells, enforce, stop_walk, resume, scratch) {
+    let walked = match walked {
+        // The parks first, and they cannot be kept apart: count the crossings now.
+        Walked::Unfinishable if crossings.is_none() => {
+            if !unenforced_may_win(&mut stop) {
+                return None;
+            }
+            let Some(c) = least_park_crossings(cells, last) else {
+                return Some(SafeCost::NONE);
+            };
+            crossings = Some(c.max(1));
+            enforce = false;
+            let stop_walk = |least| stop(false, least, c.max(1));
+            walk_cells_until_in(chains, cells, false, stop_walk, resume, scratch)
+        }
+        w => w,
+    };
+    let crossings = if enforce { 0 } else { crossings.unwrap_or(0) };
+    match walked {
         Walked::Finished => {}
         Walked::Stopped => return None,
-        // Not counted, the crossings left only a cost that keeps the parks apart able to
-        // win, and this one cannot: stopped. (Counted, they said the walk can finish.)
-        Walked::Unfinishable if stop(false, chain_floor_s(chains), 0) => return None,
+        // Counted, the crossings said this walk can finish: only a guard.
         Walked::Unfinishable => return Some(SafeCost::NONE),
     }
     let times = scratch.times();

@@ -392,7 +392,7 @@ proptest::proptest! {
 }
 
 #[test]
-fn the_gather_move_puts_the_holes_only_a_parked_partner_allows_where_the_parks_are_kept() {
+fn the_search_takes_the_holes_only_a_parked_partner_allows_to_where_the_parks_are_kept() {
     // Holes 5 and 6 conflict with every other hole, so each can be drilled only while the
     // other boom stands at park; on the right boom the left boom's park blocks them. Kept
     // apart on the right, no single move (of up to three holes, a swap or a 2-opt) takes

@@ -6,8 +6,8 @@
 //! A round whose parks cannot be enforced is refused, so among such orders the makespan
 //! means little; what the search needs from them is a way towards orders that enforce the
 //! parks. The count of crossings is that way
-//! ([`crate::plan::sequence::crossings::least_park_crossings`], 0 exactly when the parks can be
-//! kept apart): a hole that only a parked partner allows, moved to where the partner is out
+//! ([`crate::plan::sequence::crossings::least_park_crossings`], 0 exactly when the progress
+//! grid can be finished with the parks kept apart): a hole that only a parked partner allows, moved to where the partner is out
 //! at work (or to the other boom), counts one fewer.
 
 use super::super::decode::earlier;
