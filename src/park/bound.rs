@@ -24,7 +24,7 @@ use crate::plan::collars::place;
 use crate::plan::from_readings::{Start, request};
 use crate::plan::pairs::clearance_stage;
 use crate::plan::pipeline::{
-    PlanError, depth_stage, face_plane, ik_options, instance, stow_joints,
+    PlanError, cut_holes_lost, depth_stage, face_plane, ik_options, instance, stow_joints,
 };
 use crate::plan::sequence::bound::lower_bound;
 use crate::plan::sequence::model::Problem;
@@ -108,17 +108,9 @@ pub fn bound(
     let inst = instance(&req, &holes, &depth.length_mm, &targets, conflicts)?;
     let problem = Problem::new(&inst).map_err(|e| PlanError::Schedule(e.into()))?;
     let reached = |i: usize| targets[i].iter().any(Result::is_ok);
-    let cut_lost: Vec<(String, String)> = holes
-        .iter()
-        .enumerate()
-        .filter(|(i, h)| h.kind.is_cut_family() && !reached(*i))
-        .map(|(i, h)| {
-            let why: Vec<&str> = targets[i]
-                .iter()
-                .filter_map(|t| t.as_ref().err().map(String::as_str))
-                .collect();
-            (h.id.clone(), why.join("; "))
-        })
+    let cut_lost: Vec<(String, String)> = cut_holes_lost(&holes, &targets)
+        .into_iter()
+        .map(|u| (u.id, u.reason))
         .collect();
     Ok(Bound {
         planned_at_most: (0..holes.len()).filter(|&i| reached(i)).count(),

@@ -388,12 +388,7 @@ pub fn plan_with(req: &PlanRequest, sampling: Sampling) -> Result<Planned, PlanE
 /// What a refusal adds when cut or relief holes cannot be drilled by either boom: their ids
 /// and, for the first few, why; empty when every one can be.
 fn lost_cut_note(holes: &[PlacedHole], targets: &[[Target; 2]]) -> String {
-    let lost: Vec<Unplanned> = holes
-        .iter()
-        .zip(targets)
-        .filter(|(h, t)| h.kind.is_cut_family() && t.iter().all(Result::is_err))
-        .map(|(h, t)| unplanned(h, t.iter().filter_map(|t| t.as_ref().err())))
-        .collect();
+    let lost = cut_holes_lost(holes, targets);
     if lost.is_empty() {
         return String::new();
     }
@@ -410,6 +405,17 @@ fn lost_cut_note(holes: &[PlacedHole], targets: &[[Target; 2]]) -> String {
         why.join("; "),
         if lost.len() > SHOWN { "; ..." } else { "" }
     )
+}
+
+/// The cut and relief holes that neither boom can drill under `targets`, with their reasons:
+/// what makes a round not blastable.
+pub(crate) fn cut_holes_lost(holes: &[PlacedHole], targets: &[[Target; 2]]) -> Vec<Unplanned> {
+    holes
+        .iter()
+        .zip(targets)
+        .filter(|(h, t)| h.kind.is_cut_family() && t.iter().all(Result::is_err))
+        .map(|(h, t)| unplanned(h, t.iter().filter_map(|t| t.as_ref().err())))
+        .collect()
 }
 
 /// `hole` as unplanned, with the reasons of its failed targets.
