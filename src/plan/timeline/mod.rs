@@ -51,7 +51,7 @@ use super::sequence::safe_search::{
 };
 use super::sequence::{Instance, Schedule};
 use super::targets::Target;
-use oracle::ActivityClearance;
+use oracle::{ActivityClearance, SharedGeometry};
 pub(crate) use report::activity_name;
 use report::{count, park_warnings};
 
@@ -107,8 +107,8 @@ pub struct Timeline {
     pub started_apart: bool,
     /// What the search from the other start did.
     pub other_search: SafeSearchStats,
-    /// Move-against-standing pairs settled, by any rule, summed over both search starts'
-    /// caches (a pair both settled counts twice).
+    /// Move-against-standing pairs settled, by any rule, each once for both search starts
+    /// (they share the geometry, `oracle/shared.rs`).
     pub pairs_checked: usize,
     /// Clarabel's timing LP on the final orientation (`None` when `search.lp_check` is off).
     pub lp: Option<SafeLpCheck>,
@@ -140,9 +140,11 @@ pub(crate) fn safe_timeline(
     slack_mm: &[Vec<f64>],
 ) -> Result<Result<Timeline, String>, PlanError> {
     let p = Problem::new(instance).map_err(|e| PlanError::Internal(e.to_string()))?;
+    let shared = SharedGeometry::default();
     let oracle = || {
         ActivityClearance::new(
             model,
+            &shared,
             req.settings.motion_step_mm,
             targets,
             posed,
@@ -244,7 +246,7 @@ pub(crate) fn safe_timeline(
             searched_s: searched.map(|c| c.makespan_s),
             started_apart: from_apart,
             other_search,
-            pairs_checked: oracle.settled + other_oracle.settled,
+            pairs_checked: shared.computed(),
             safe: *safe,
             max_flips,
         }),

@@ -21,7 +21,11 @@
 //! which timing cannot fix, so that the search can avoid such moves. New moves of a table are
 //! boxed and checked, and their unknown pairs settled move by move (a move keeps the solids
 //! posed along it for every standing configuration it meets), on both cores (rayon); the
-//! results do not depend on the thread count.
+//! results do not depend on the thread count. The geometry itself (a move's boxes, its rock
+//! verdict, its verdicts against standing spots) is computed once for all the oracles of a
+//! plan (`shared.rs`); what each oracle knows, and so what its search sees, is its own.
+
+use std::sync::Arc;
 
 use rayon::prelude::*;
 
@@ -38,8 +42,11 @@ use crate::rig::{JointVector, Side};
 
 mod move_ids;
 mod settle;
+mod shared;
 mod view;
 use move_ids::MoveIds;
+use shared::MoveGeometry;
+pub(crate) use shared::SharedGeometry;
 use view::{Corner, Incumbent, View, code, codes};
 
 /// What a chain activity is: standing at spot s (a hole index, or n for the park), or the
@@ -52,12 +59,13 @@ pub(crate) enum Spot {
     Unknown,
 }
 
-/// A move and what is known about it.
+/// A move this oracle has met.
 struct Move {
     from: usize,
     to: usize,
-    /// The move, its bounds and swept boxes (computed when the move is first seen).
-    swept: SweptMove,
+    /// The move, its swept boxes and rock verdict (computed when some oracle of the plan first
+    /// met it), and the verdicts computed against standing spots.
+    geom: Arc<MoveGeometry>,
     /// Whether the move keeps its margins to rock and carriage.
     rock_clear: bool,
 }
@@ -80,6 +88,8 @@ struct Verdicts {
 /// The cached conflicts of one plan.
 pub(crate) struct ActivityClearance<'a> {
     model: &'a ClearanceModel,
+    /// The geometry this oracle shares with the plan's other oracles.
+    shared: &'a SharedGeometry,
     step_mm: f64,
     n: usize,
     /// Configurations per boom and spot (None where the boom has no target).
@@ -96,8 +106,6 @@ pub(crate) struct ActivityClearance<'a> {
     moves: [Vec<Move>; BOOMS],
     /// Verdicts of the moves against the other boom.
     verdicts: Verdicts,
-    /// Move-against-standing pairs settled.
-    pub settled: usize,
     /// The search's incumbent, when [`Self::reuse_incumbent`].
     incumbent: Option<Incumbent>,
     /// Whether candidates take the finishability of the corner they share with the
@@ -123,6 +131,7 @@ impl<'a> ActivityClearance<'a> {
     /// negative entries are its conflicts).
     pub(crate) fn new(
         model: &'a ClearanceModel,
+        shared: &'a SharedGeometry,
         step_mm: f64,
         targets: &[[Target; 2]],
         posed: &Posed,
@@ -170,6 +179,7 @@ impl<'a> ActivityClearance<'a> {
         }
         Ok(ActivityClearance {
             model,
+            shared,
             step_mm,
             n,
             q,
@@ -186,7 +196,6 @@ impl<'a> ActivityClearance<'a> {
                 vs_stand: [vec![UNKNOWN; w], vec![UNKNOWN; w]],
                 vs_move: Vec::new(),
             },
-            settled: 0,
             incumbent: None,
             reuse_incumbent: true,
             scratch: WalkScratch::default(),
@@ -244,25 +253,29 @@ impl<'a> ActivityClearance<'a> {
                 "scheduled hole without a target".into(),
             )),
         };
-        let made: Vec<Result<(SweptMove, bool), PlanError>> = new
+        let shared = self.shared;
+        let made: Vec<Result<Arc<MoveGeometry>, PlanError>> = new
             .par_iter()
-            .map(|&(f, t)| {
-                let (a, b) = (end(f)?, end(t)?);
+            .map(|&key| {
+                if let Some(known) = shared.get(k, key) {
+                    return Ok(known);
+                }
+                let (a, b) = (end(key.0)?, end(key.1)?);
                 let mut swept = SweptMove::new(model, side, a, b);
                 swept.fine(model, step)?;
                 let (rock_clear, _) = clearance::move_clear_of_rock(model, step, &mut swept)?;
-                Ok((swept, rock_clear))
+                Ok(shared.publish(k, key, MoveGeometry::new(swept, rock_clear, n + 1)))
             })
             .collect();
         for (key, found) in new.into_iter().zip(made) {
-            let (swept, rock_clear) = found?;
+            let geom = found?;
             let id = self.moves[k].len();
             self.ids[k].insert(key, id);
             self.moves[k].push(Move {
                 from: key.0,
                 to: key.1,
-                swept,
-                rock_clear,
+                rock_clear: geom.rock_clear,
+                geom,
             });
             self.verdicts.vs_stand[k].extend(std::iter::repeat_n(UNKNOWN, n + 1));
             if k == 0 {

@@ -32,7 +32,6 @@ impl ActivityClearance<'_> {
                 }
             }
         }
-        self.settled += todo.iter().flatten().map(Vec::len).sum::<usize>();
         let (model, step) = (self.model, self.step_mm);
         let (stand_slack, poses, boxes) = (&self.stand_slack, &self.poses, &self.boxes);
         for k in 0..BOOMS {
@@ -45,13 +44,25 @@ impl ActivityClearance<'_> {
                     stand_slack[s * w + x]
                 }
             };
+            let shared = self.shared;
             self.moves[k]
-                .par_iter_mut()
+                .par_iter()
                 .zip(self.verdicts.vs_stand[k][w..].par_chunks_mut(w))
                 .zip(todo[k].par_iter())
                 .filter(|(_, stands)| !stands.is_empty())
                 .try_for_each(|((mv, verdicts), stands)| {
+                    let mut swept = None;
                     for &s in stands {
+                        // Another oracle's answer, before and after locking the move.
+                        if let Some(v) = mv.geom.verdict(s) {
+                            verdicts[s] = v;
+                            continue;
+                        }
+                        let swept = swept.get_or_insert_with(|| mv.geom.lock());
+                        if let Some(v) = mv.geom.verdict(s) {
+                            verdicts[s] = v;
+                            continue;
+                        }
                         let (Some(other), Some(other_boxes)) = (&poses[o][s], &boxes[o][s]) else {
                             return Err(PlanError::Internal(
                                 "a spot without a configuration".into(),
@@ -62,12 +73,15 @@ impl ActivityClearance<'_> {
                             model,
                             step,
                             true,
-                            &mut mv.swept,
+                            swept,
                             ends,
                             other,
                             other_boxes,
                         )?;
-                        verdicts[s] = if clash { CLASH } else { CLEAR };
+                        let v = if clash { CLASH } else { CLEAR };
+                        mv.geom.set_verdict(s, v);
+                        shared.count_computed();
+                        verdicts[s] = v;
                     }
                     Ok(())
                 })?;
@@ -97,7 +111,7 @@ impl ActivityClearance<'_> {
                 if verdicts[b] != UNKNOWN {
                     continue;
                 }
-                let clash = match (mv.swept.fine_boxes(), right_moves[b].swept.fine_boxes()) {
+                let clash = match (&mv.geom.fine, &right_moves[b].geom.fine) {
                     (Some(x), Some(y)) => !model.boxes_apart(x, y),
                     // Every move is boxed when it is first seen; this only guards that.
                     _ => true,
