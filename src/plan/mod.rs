@@ -27,6 +27,7 @@ pub mod motion_law;
 pub mod moves;
 pub mod pairs;
 pub(crate) mod park_blocked;
+pub(crate) mod parked_only;
 pub mod pipeline;
 pub mod precision;
 pub mod replay;

@@ -2,12 +2,13 @@
 //! against rock and carriage (re-solved with the feed turned when too close), and every
 //! (left hole, right hole) pair measured boom to boom; pairs closer than the margin become
 //! the sequencer's conflicts. `clearance_stage` is the whole stage, with the pairs that
-//! the other boom's park rules out (`plan::park_blocked`).
+//! the other boom's park rules out (`plan::park_blocked`, `plan::parked_only`).
 
 use super::clearance::{ClearanceModel, PosedBoom};
 use super::collars::PlacedHole;
 use super::error::PlanError;
 use super::park_blocked::rule_out_park_blocked;
+use super::parked_only::rule_out_parked_only;
 use super::request::PlanRequest;
 use super::sequence::Conflict;
 use super::targets::{Target, alternative_preferences, hole_task, needs_diagnosis, solve_target};
@@ -19,7 +20,7 @@ pub(crate) type Posed = Vec<[Option<(PosedBoom, f64)>; 2]>;
 
 /// The clearance stage: [`static_clearance`], then [`conflicts`], then the pairs that no
 /// timing can drill because of where the other boom can stand, with the booms parked at
-/// `park` ([`rule_out_park_blocked`]). Every caller that must agree with the plan about
+/// `park` ([`rule_out_park_blocked`], [`rule_out_parked_only`]). Every caller that must agree with the plan about
 /// which holes a boom can drill runs this.
 pub(crate) fn clearance_stage(
     model: &ClearanceModel,
@@ -34,6 +35,15 @@ pub(crate) fn clearance_stage(
     rule_out_park_blocked(
         model,
         park,
+        &mut posed,
+        targets,
+        &pairs.slack_mm,
+        &mut found,
+    )?;
+    rule_out_parked_only(
+        model,
+        park,
+        req.settings.motion_step_mm,
         &mut posed,
         targets,
         &pairs.slack_mm,
