@@ -7,7 +7,7 @@
 use super::clearance::{ClearanceModel, PosedBoom};
 use super::collars::PlacedHole;
 use super::error::PlanError;
-use super::park_blocked::rule_out_park_blocked;
+use super::park_blocked::{Parks, rule_out_park_blocked};
 use super::parked_only::rule_out_parked_only;
 use super::request::PlanRequest;
 use super::sequence::Conflict;
@@ -20,8 +20,8 @@ pub(crate) type Posed = Vec<[Option<(PosedBoom, f64)>; 2]>;
 
 /// The clearance stage: [`static_clearance`], then [`conflicts`], then the pairs that no
 /// timing can drill because of where the other boom can stand, with the booms parked at
-/// `park` ([`rule_out_park_blocked`], [`rule_out_parked_only`]). Every caller that must agree with the plan about
-/// which holes a boom can drill runs this.
+/// `park` ([`rule_out_park_blocked`], [`rule_out_parked_only`]). Every caller that must
+/// agree with the plan about which holes a boom can drill runs this.
 pub(crate) fn clearance_stage(
     model: &ClearanceModel,
     req: &PlanRequest,
@@ -32,17 +32,11 @@ pub(crate) fn clearance_stage(
 ) -> Result<(Posed, Vec<Conflict>, PairTable), PlanError> {
     let mut posed = static_clearance(model, req, holes, ik, targets)?;
     let (mut found, pairs) = conflicts(model, &posed);
-    rule_out_park_blocked(
-        model,
-        park,
-        &mut posed,
-        targets,
-        &pairs.slack_mm,
-        &mut found,
-    )?;
+    let parks = Parks::new(model, park, &posed)?;
+    rule_out_park_blocked(&parks, &mut posed, targets, &pairs.slack_mm, &mut found);
     rule_out_parked_only(
         model,
-        park,
+        &parks,
         req.settings.motion_step_mm,
         &mut posed,
         targets,

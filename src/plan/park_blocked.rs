@@ -17,47 +17,87 @@ use super::sequence::Conflict;
 use super::targets::Target;
 use crate::rig::{JointVector, Side};
 
-/// Rules out every (hole, boom) pair that conflicts with the other boom at its park (`park`
-/// joints, per boom) and at every other hole the other boom can drill (`slack_mm[l][r]`, the
+/// The booms standing at their parks, and how far each configuration keeps from the other
+/// boom parked there: what both park rules (this module's and [`super::parked_only`]'s)
+/// read.
+pub(crate) struct Parks {
+    /// The park joints, per boom.
+    pub joints: [JointVector; 2],
+    /// The booms posed at them.
+    pub posed: [PosedBoom; 2],
+    /// Per hole and boom k: the slack, mm, of boom k at the hole to the other boom at park
+    /// (None where boom k has no configuration).
+    pub slack_mm: Vec<[Option<f64>; 2]>,
+}
+
+impl Parks {
+    /// The parks at `joints`, measured against every configuration of `posed`.
+    pub(crate) fn new(
+        model: &ClearanceModel,
+        joints: &[JointVector; 2],
+        posed: &[[Option<(PosedBoom, f64)>; 2]],
+    ) -> Result<Parks, PlanError> {
+        let mut parks = Parks {
+            joints: *joints,
+            posed: [
+                model.pose(Side::Left, &joints[0])?,
+                model.pose(Side::Right, &joints[1])?,
+            ],
+            slack_mm: Vec::new(),
+        };
+        parks.slack_mm = posed
+            .iter()
+            .map(|row| {
+                std::array::from_fn(|k| {
+                    let (pose, _) = row[k].as_ref()?;
+                    Some(parks.slack_to_other(model, k, pose))
+                })
+            })
+            .collect();
+        Ok(parks)
+    }
+
+    /// The slack, mm, of boom k posed at `pose` to the other boom at its park.
+    pub(crate) fn slack_to_other(&self, model: &ClearanceModel, k: usize, pose: &PosedBoom) -> f64 {
+        if k == 0 {
+            model.boom_to_boom(pose, &self.posed[1])
+        } else {
+            model.boom_to_boom(&self.posed[0], pose)
+        }
+        .slack_mm()
+    }
+}
+
+/// Whether boom k at hole h comes within the margin of the other boom at hole r, by the
+/// stay-against-stay slacks `slack_mm[l][r]` (negative for a conflict).
+pub(crate) fn stand_clash(slack_mm: &[Vec<f64>], h: usize, k: usize, r: usize) -> bool {
+    let s = if k == 0 {
+        slack_mm[h][r]
+    } else {
+        slack_mm[r][h]
+    };
+    s < 0.0
+}
+
+/// Rules out every (hole, boom) pair that conflicts with the other boom at its park
+/// (`parks`) and at every other hole the other boom can drill (`slack_mm[l][r]`, the
 /// stay-against-stay slacks, negative for a conflict): its target becomes the reason, its
 /// pose is dropped, and so are its conflicts. Returns how many pairs were ruled out.
 pub(crate) fn rule_out_park_blocked(
-    model: &ClearanceModel,
-    park: &[JointVector; 2],
+    parks: &Parks,
     posed: &mut [[Option<(PosedBoom, f64)>; 2]],
     targets: &mut [[Target; 2]],
     slack_mm: &[Vec<f64>],
     conflicts: &mut Vec<Conflict>,
-) -> Result<usize, PlanError> {
-    let n = posed.len();
-    let parks = [
-        model.pose(Side::Left, &park[0])?,
-        model.pose(Side::Right, &park[1])?,
-    ];
+) -> usize {
     // Per (hole, boom): by how much it comes inside the margin of the other boom at park
     // (None when it keeps the margin or the boom has no configuration).
-    let mut park_breach_mm = vec![[None::<f64>; 2]; n];
-    for (h, row) in posed.iter().enumerate() {
-        for k in 0..2 {
-            let Some((pose, _)) = &row[k] else { continue };
-            let c = if k == 0 {
-                model.boom_to_boom(pose, &parks[1])
-            } else {
-                model.boom_to_boom(&parks[0], pose)
-            };
-            if !c.is_clear() {
-                park_breach_mm[h][k] = Some(-c.slack_mm());
-            }
-        }
-    }
-    let clash = |h: usize, k: usize, r: usize| {
-        let s = if k == 0 {
-            slack_mm[h][r]
-        } else {
-            slack_mm[r][h]
-        };
-        s < 0.0
-    };
+    let park_breach_mm: Vec<[Option<f64>; 2]> = parks
+        .slack_mm
+        .iter()
+        .map(|row| row.map(|s| s.filter(|&s| s < 0.0).map(|s| -s)))
+        .collect();
+    let clash = |h: usize, k: usize, r: usize| stand_clash(slack_mm, h, k, r);
     let reachable: Vec<[bool; 2]> = posed
         .iter()
         .map(|row| [row[0].is_some(), row[1].is_some()])
@@ -86,7 +126,7 @@ pub(crate) fn rule_out_park_blocked(
         posed[h][k] = None;
     }
     conflicts.retain(|c| allowed[c.left][0] && allowed[c.right][1]);
-    Ok(ruled.len())
+    ruled.len()
 }
 
 /// A (hole, boom) pair ruled out, and how many holes the other boom could still drill
@@ -134,11 +174,11 @@ pub(crate) fn park_blocked(
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
-    /// Four holes, both booms reach all: which pairs clash, by (left hole, right hole).
-    fn clashes(pairs: &[(usize, usize)]) -> impl Fn(usize, usize, usize) -> bool + '_ {
+    /// Which pairs clash, by (left hole, right hole), as `clash(h, k, r)`.
+    pub(crate) fn clashes(pairs: &[(usize, usize)]) -> impl Fn(usize, usize, usize) -> bool + '_ {
         move |h, k, r| {
             let (l, rr) = if k == 0 { (h, r) } else { (r, h) };
             pairs.contains(&(l, rr))

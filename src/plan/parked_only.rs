@@ -23,6 +23,7 @@ use std::collections::HashMap;
 
 use super::clearance::{self, BoomBoxes, ClearanceModel, PosedBoom, SweptMove};
 use super::error::PlanError;
+use super::park_blocked::{Parks, stand_clash};
 use super::sequence::Conflict;
 use super::targets::Target;
 use crate::rig::{JointVector, Side};
@@ -87,49 +88,39 @@ pub(crate) fn parked_only<E>(
 }
 
 /// Rules out the pairs of [`parked_only`] on the plan's configurations (`posed`, their
-/// joints in `targets`), the booms parked at `park`, moves checked with the rig's
+/// joints in `targets`), the booms parked at `parks`, moves checked with the rig's
 /// `step_mm`: the target becomes the reason, the pose is dropped, and so are its
 /// conflicts. Returns how many pairs were ruled out.
 pub(crate) fn rule_out_parked_only(
     model: &ClearanceModel,
-    park: &[JointVector; 2],
+    parks: &Parks,
     step_mm: f64,
     posed: &mut [[Option<(PosedBoom, f64)>; 2]],
     targets: &mut [[Target; 2]],
     slack_mm: &[Vec<f64>],
     conflicts: &mut Vec<Conflict>,
 ) -> Result<usize, PlanError> {
-    let parks = [
-        model.pose(Side::Left, &park[0])?,
-        model.pose(Side::Right, &park[1])?,
-    ];
-    let park_boxes = [BoomBoxes::of(&parks[0]), BoomBoxes::of(&parks[1])];
+    let park_boxes = parks.posed.each_ref().map(BoomBoxes::of);
     let allowed: Vec<[bool; 2]> = posed
         .iter()
         .zip(targets.iter())
         .map(|(row, t)| std::array::from_fn(|k| row[k].is_some() && t[k].is_ok()))
         .collect();
-    let clash = |h: usize, k: usize, r: usize| {
-        let s = if k == 0 {
-            slack_mm[h][r]
-        } else {
-            slack_mm[r][h]
-        };
-        s < 0.0
-    };
+    let clash = |h: usize, k: usize, r: usize| stand_clash(slack_mm, h, k, r);
     // Boom k's configuration at a spot (a hole, or None for its park), and its slack to the
     // other boom at park.
     let at = |k: usize, s: Option<usize>| -> Option<(JointVector, &PosedBoom, f64)> {
-        let (q, pose) = match s {
-            None => (park[k], &parks[k]),
-            Some(h) => (*targets[h][k].as_ref().ok()?, &posed[h][k].as_ref()?.0),
-        };
-        let c = if k == 0 {
-            model.boom_to_boom(pose, &parks[1])
-        } else {
-            model.boom_to_boom(&parks[0], pose)
-        };
-        Some((q, pose, c.slack_mm()))
+        match s {
+            None => {
+                let pose = &parks.posed[k];
+                Some((parks.joints[k], pose, parks.slack_to_other(model, k, pose)))
+            }
+            Some(h) => Some((
+                *targets[h][k].as_ref().ok()?,
+                &posed[h][k].as_ref()?.0,
+                parks.slack_mm[h][k]?,
+            )),
+        }
     };
     let mut known: HashMap<(usize, usize, Option<usize>), bool> = HashMap::new();
     let passes_park = |k: usize, h: usize, g: Option<usize>| -> Result<bool, PlanError> {
@@ -147,7 +138,7 @@ pub(crate) fn rule_out_parked_only(
             true,
             &mut swept,
             [b.2, a.2],
-            &parks[o],
+            &parks.posed[o],
             &park_boxes[o],
         )?;
         known.insert((k, h, g), clash);
@@ -195,14 +186,7 @@ pub(crate) fn rule_out_parked_only(
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// Clashes by (left hole, right hole).
-    fn clashes(pairs: &[(usize, usize)]) -> impl Fn(usize, usize, usize) -> bool + '_ {
-        move |h, k, r| {
-            let (l, rr) = if k == 0 { (h, r) } else { (r, h) };
-            pairs.contains(&(l, rr))
-        }
-    }
+    use crate::plan::park_blocked::tests::clashes;
 
     type Moves = Vec<(usize, usize, Option<usize>)>;
 

@@ -66,8 +66,6 @@ struct Move {
     /// The move, its swept boxes and rock verdict (computed when some oracle of the plan first
     /// met it), and the verdicts computed against standing spots.
     geom: Arc<MoveGeometry>,
-    /// Whether the move keeps its margins to rock and carriage.
-    rock_clear: bool,
 }
 
 /// What is known of the moves against the other boom, kept apart from the bulky [`Move`]s
@@ -262,9 +260,10 @@ impl<'a> ActivityClearance<'a> {
                 }
                 let (a, b) = (end(key.0)?, end(key.1)?);
                 let mut swept = SweptMove::new(model, side, a, b);
-                swept.fine(model, step)?;
+                let fine = *swept.fine(model, step)?;
                 let (rock_clear, _) = clearance::move_clear_of_rock(model, step, &mut swept)?;
-                Ok(shared.publish(k, key, MoveGeometry::new(swept, rock_clear, n + 1)))
+                let made = MoveGeometry::new(swept, fine, rock_clear, n + 1);
+                Ok(shared.publish(k, key, made))
             })
             .collect();
         for (key, found) in new.into_iter().zip(made) {
@@ -274,7 +273,6 @@ impl<'a> ActivityClearance<'a> {
             self.moves[k].push(Move {
                 from: key.0,
                 to: key.1,
-                rock_clear: geom.rock_clear,
                 geom,
             });
             self.verdicts.vs_stand[k].extend(std::iter::repeat_n(UNKNOWN, n + 1));
@@ -368,7 +366,7 @@ impl<'a> ActivityClearance<'a> {
             let (ids, moves) = (&self.ids[k], &self.moves[k]);
             let mut mv = |from: usize, to: usize| {
                 ids.get((from, to)).map_or(0, |id| {
-                    bad += usize::from(!moves[id].rock_clear);
+                    bad += usize::from(!moves[id].geom.rock_clear);
                     id as u32 + 1
                 })
             };
@@ -481,7 +479,7 @@ impl ChainConflicts for ActivityClearance<'_> {
                         let to = if i == m { n } else { o[i] };
                         self.ids[k]
                             .get((from, to))
-                            .is_some_and(|id| !self.moves[k][id].rock_clear)
+                            .is_some_and(|id| !self.moves[k][id].geom.rock_clear)
                     })
                     .count()
             })

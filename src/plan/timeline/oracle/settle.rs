@@ -111,11 +111,7 @@ impl ActivityClearance<'_> {
                 if verdicts[b] != UNKNOWN {
                     continue;
                 }
-                let clash = match (&mv.geom.fine, &right_moves[b].geom.fine) {
-                    (Some(x), Some(y)) => !model.boxes_apart(x, y),
-                    // Every move is boxed when it is first seen; this only guards that.
-                    _ => true,
-                };
+                let clash = !model.boxes_apart(&mv.geom.fine, &right_moves[b].geom.fine);
                 verdicts[b] = if clash { CLASH } else { CLEAR };
             }
         }

@@ -26,8 +26,8 @@ use super::UNKNOWN;
 pub(super) struct MoveGeometry {
     /// The move, with the solids posed along it so far.
     swept: Mutex<SweptMove>,
-    /// Its swept boxes (computed before it is published).
-    pub(super) fine: Option<BoomBoxes>,
+    /// Its swept boxes.
+    pub(super) fine: BoomBoxes,
     /// Whether the move keeps its margins to rock and carriage.
     pub(super) rock_clear: bool,
     /// Against each standing spot of the other boom: unknown, clear or conflict (the
@@ -36,11 +36,16 @@ pub(super) struct MoveGeometry {
 }
 
 impl MoveGeometry {
-    /// `swept` (its swept boxes computed) with its rock verdict, against `spots` standing
+    /// `swept` with its swept boxes `fine` and its rock verdict, against `spots` standing
     /// spots of the other boom.
-    pub(super) fn new(swept: SweptMove, rock_clear: bool, spots: usize) -> MoveGeometry {
+    pub(super) fn new(
+        swept: SweptMove,
+        fine: BoomBoxes,
+        rock_clear: bool,
+        spots: usize,
+    ) -> MoveGeometry {
         MoveGeometry {
-            fine: swept.fine_boxes().cloned(),
+            fine,
             swept: Mutex::new(swept),
             rock_clear,
             vs_stand: (0..spots).map(|_| AtomicU8::new(UNKNOWN)).collect(),
